@@ -1,0 +1,119 @@
+// The risk numbers of a campaign from its stored outcomes alone (campaign.md §5): no ship
+// is re-run to answer a probability question. Computation only: the tables arrive in
+// memory (db/ reads them from a store, a test builds them by hand).
+//
+// With p_e the probability of environment cell e (per approach; the leaves of the
+// refinement tree only), p_f the probability of failure f per approach, p_k|f that it
+// happens at position k, and I ∈ {0, 1} the outcome indicator (collision; near miss too
+// when QueryOptions::near_miss_counts, the source paper's rule):
+//
+//   P = Σ_e p_e · [ (1 − Σ_f p_f) · I_e,ref + Σ_f Σ_k p_f · p_k|f · I_efk ]
+//
+// The reference run (no failure) of a cell carries the probability that no failure
+// happens, 1 − Σ_f p_f, so the weights of a cell sum to p_e and the weights of all Cases to
+// 1. Consequences used by the tests:
+//   - sensitivity, exact: ∂P/∂p_f = Σ_e p_e · (Σ_k p_k|f I_efk − I_e,ref);
+//   - elasticity: (p_f / P) · ∂P/∂p_f (0 when P = 0);
+//   - P is affine in each p_f: changing p_f by Δ changes P by exactly Δ · ∂P/∂p_f;
+//   - every p_f = 0 leaves only the reference term Σ_e p_e I_e,ref.
+// Cases whose outcome is `diverged` or `timeout`, or that have no outcome yet, are never
+// dropped: their weight is the *unassessed* probability, reported beside P (and not in it).
+//
+// Annual frequency = P × approaches per year. Contributions (dominance): the part of P
+// from each failure type (the reference term is its own entry, "none"), from each failure
+// position, and from each sector of each climate component; fractions of P (0 when P = 0).
+//
+// Collision-velocity histograms (the source paper's Figure 13): the weight of the counted
+// Cases binned by impact speed, normal component and total, bins of 0.1 m/s from 0 to
+// 3 m/s; a speed ≥ 3 m/s goes into the last bin. A counted near miss enters with the speed
+// of its first entry into the domain. Impact-energy exceedance: P(E ≥ e) at every distinct
+// stored energy, decreasing.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/approach.hpp"
+#include "engine/failure.hpp"
+
+namespace offrisk::risk {
+
+/// One environment cell as the sums need it.
+struct RiskCell {
+  std::int64_t cell_id = 0;         ///< as stored
+  double probability = 0.0;         ///< p_e [-]
+  int wind_sector = 0, wave_sector = 0, current_sector = 0;
+  double wind_from_deg = 0.0, waves_from_deg = 0.0, current_towards_deg = 0.0;  ///< for labels
+  bool leaf = true;                 ///< false: refined into children; its Cases do not enter P
+};
+
+/// One failure type with its positions.
+struct RiskFailure {
+  engine::FailureType type = engine::FailureType::kNone;
+  double probability = 0.0;                  ///< p_f per approach [-]
+  std::vector<double> at_distance_m;         ///< positions [m]
+  std::vector<double> position_probability;  ///< p_k|f [-]
+};
+
+/// One Case with its stored outcome.
+struct RiskCase {
+  std::int32_t cell = 0;        ///< index into RiskTable::cells
+  std::int32_t failure = -1;    ///< index into RiskTable::failures; -1: the reference run
+  std::int32_t position = -1;   ///< index into that failure's positions; -1: the reference run
+  bool has_outcome = false;     ///< false: not run yet (unassessed)
+  engine::RunStatus status = engine::RunStatus::kTimeout;
+  double impact_speed_mps = 0.0, impact_normal_speed_mps = 0.0, impact_energy_J = 0.0;          ///< collisions
+  double near_miss_speed_mps = 0.0, near_miss_normal_speed_mps = 0.0, near_miss_energy_J = 0.0; ///< near misses
+};
+
+/// Everything the risk numbers need, in memory.
+struct RiskTable {
+  double approaches_per_year = 0.0;
+  std::vector<RiskCell> cells;
+  std::vector<RiskFailure> failures;
+  std::vector<RiskCase> cases;
+};
+
+struct QueryOptions {
+  bool near_miss_counts = true;  ///< count near misses as collisions (the source paper's rule)
+};
+
+struct Contribution {
+  std::string label;         ///< "engine", "none"; "engine@1000m"; "wind 305deg" ...
+  double probability = 0.0;  ///< its part of P [-]
+  double fraction = 0.0;     ///< probability / P [-]
+};
+
+struct Sensitivity {
+  engine::FailureType failure = engine::FailureType::kNone;
+  double p = 0.0;            ///< p_f [-]
+  double dP_dp = 0.0;        ///< ∂P/∂p_f [-]
+  double elasticity = 0.0;   ///< (p_f / P) ∂P/∂p_f [-]
+};
+
+struct HistogramBin {
+  double lower_mps = 0.0, upper_mps = 0.0;
+  double probability = 0.0;  ///< per approach [-]
+};
+
+struct ExceedancePoint {
+  double energy_J = 0.0;
+  double probability = 0.0;  ///< P(E >= energy_J) per approach [-]
+};
+
+struct RiskResult {
+  double probability_per_approach = 0.0;
+  double frequency_per_year = 0.0;
+  double unassessed_probability = 0.0;
+  double reference_probability = 0.0;   ///< the no-failure term of P
+  std::int64_t cases = 0, cases_counted = 0, cases_unassessed = 0;
+  std::vector<Contribution> by_failure, by_position, by_wind_sector, by_wave_sector, by_current_sector;
+  std::vector<Sensitivity> sensitivities;  ///< one per failure type, in RiskTable order
+  std::vector<HistogramBin> normal_speed_histogram, total_speed_histogram;  ///< 30 bins each
+  std::vector<ExceedancePoint> energy_exceedance;
+};
+
+/// The risk numbers of t. Pure; allocation proportional to the table's size.
+RiskResult evaluate(const RiskTable& t, const QueryOptions& o = {});
+
+}  // namespace offrisk::risk
