@@ -119,6 +119,7 @@ Outcome simulate_approach(const ApproachModel& m, const ApproachCase& c,
   std::optional<double> t_fail;
   bool tugs_made_fast = false;
   double stuck_rudder = 0.0, clear_since = -1.0;
+  bool called_off = false;  // the operational abort, without a failure
   const bool engine_fails = fail.type == FailureType::kEngine || fail.type == FailureType::kBlackout;
   const bool rudder_fails = fail.type == FailureType::kRudder || fail.type == FailureType::kBlackout ||
                             fail.type == FailureType::kRudderHardOver;
@@ -152,6 +153,13 @@ Outcome simulate_approach(const ApproachModel& m, const ApproachCase& c,
       out.abort_time = s.time;
       phase = Phase::kEmergency;
       hawser.connected = false;  // let go
+    }
+    if (phase == Phase::kApproach && !out.abort_time &&
+        ((sc.abort_cross_track > 0.0 && std::abs(across) > sc.abort_cross_track) ||
+         (sc.abort_after > 0.0 && s.time >= sc.abort_after))) {
+      out.abort_time = s.time;  // the approach is called off (operational abort)
+      phase = Phase::kEmergency;
+      called_off = true;
     }
     const Environment env = environment_at(c.env, fail, t_fail, tr.heading, s.time);
 
@@ -188,7 +196,8 @@ Outcome simulate_approach(const ApproachModel& m, const ApproachCase& c,
       else if (clear_since < 0.0) clear_since = s.time;
       if (clear_since >= 0.0 && s.time - clear_since >= fail.p.clear_time) {
         out.status = RunStatus::kAbortedClear;
-        out.reason = "aborted after the failure and stayed clear of the facility";
+        out.reason = called_off ? "the approach was called off (off its track or too slow) and stayed clear of the facility"
+                                : "aborted after the failure and stayed clear of the facility";
         break;
       }
     }
@@ -218,9 +227,16 @@ Outcome simulate_approach(const ApproachModel& m, const ApproachCase& c,
       u_ref = -sc.depart_speed;
     }
     // the heading asked for crabs into the cross-track current (the mooring master's
-    // allowance), so that the water flows past the hull from ahead; at most kMaxCrab
+    // allowance): the hull is laid along the water's flow past it, w = u_ref t - c, from
+    // ahead when the ship outruns the current and from astern in a following current
+    // (turning across a following current would bare the whole side to it); within
+    // ±kCrabSpeedFloor of w_t = 0 the allowance fades through zero so that it is continuous
     const double c_across = env.current_n.dot(tr.k), c_along = env.current_n.dot(tr.t);
-    const double crab = std::clamp(std::atan2(-c_across, std::max(u_ref - c_along, kCrabSpeedFloor)), -kMaxCrab, kMaxCrab);
+    const double w_t = u_ref - c_along;
+    const double crab = std::clamp(std::abs(w_t) >= kCrabSpeedFloor
+                                       ? std::atan(-c_across / w_t)
+                                       : std::atan(-c_across / kCrabSpeedFloor) * w_t / kCrabSpeedFloor,
+                                   -kMaxCrab, kMaxCrab);
     in.error << along, across, wrap(x[kPsi] - tr.heading - crab), u_track - u_ref, x[kV], x[kR];
     const bool human_late = fail.type == FailureType::kHuman && t_fail && s.time < *t_fail + fail.p.human_delay;
     const bool human_wrong = fail.type == FailureType::kHuman && t_fail && !human_late &&

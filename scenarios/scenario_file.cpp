@@ -69,13 +69,16 @@ void read_approach(Section& root, eng::ApproachScenario& a) {
     a.connect_tolerance = s->number("connect_tolerance_m", kPositive).value_or(1.0);
     a.connect_speed = s->number("connect_speed_knots", kPositive).value_or(1.0) * eng::kKnot;
     a.hold_duration = s->number("hold_duration_s", kNonNegative).value_or(0.0);
+    a.abort_cross_track = s->optional_number("abort_cross_track_m", kNonNegative).value_or(0.0);
+    a.abort_after = s->optional_number("abort_after_s", kNonNegative).value_or(0.0);
     s->forbid("depart_distance_m", "only for kind = \"departure\"");
     s->forbid("depart_speed_knots", "only for kind = \"departure\"");
   } else {
     a.depart_distance = s->number("depart_distance_m", kPositive).value_or(1.0);
     a.depart_speed = s->number("depart_speed_knots", kPositive).value_or(1.0) * eng::kKnot;
     for (const char* k : {"start_distance_m", "start_speed_knots", "speed_distance_m", "speed_knots",
-                          "tug_fast_distance_m", "connect_tolerance_m", "connect_speed_knots", "hold_duration_s"}) {
+                          "tug_fast_distance_m", "connect_tolerance_m", "connect_speed_knots", "hold_duration_s",
+                          "abort_cross_track_m", "abort_after_s"}) {
       s->forbid(k, "only for kind = \"approach\"");
     }
   }

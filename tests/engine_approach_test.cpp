@@ -66,6 +66,34 @@ TEST_SUITE("engine/approach") {
     CHECK(o.end_time <= sc.model.scenario.max_duration + sc.model.scenario.dt);
   }
 
+  TEST_CASE("an approach set off its track is called off and ends clear instead of timing out") {
+    auto sc = bundled_case("beam_current_wind");  // drifts ~1.7 km off the track and times out
+    sc.model.scenario.abort_cross_track = 150.0;
+    std::vector<TraceSample> trace;
+    const Outcome o = simulate_approach(sc.model, sc.run, &trace);
+    INFO("status " << status_name(o.status) << ": " << o.reason);
+    CHECK(o.status == RunStatus::kAbortedClear);
+    REQUIRE(o.abort_time);
+    CHECK_FALSE(o.failure_time);
+    CHECK(o.end_time < sc.model.scenario.max_duration);
+    // called off at the limit: the last sample before the abort is within it
+    double across_before = 0.0;
+    for (const TraceSample& t : trace)
+      if (t.t < *o.abort_time) across_before = t.cross_track;
+    CHECK(std::abs(across_before) <= 150.0);
+  }
+
+  TEST_CASE("an approach not connected after abort_after is called off") {
+    auto sc = bundled_case("calm");  // connects after ~4300 s
+    sc.model.scenario.abort_after = 1000.0;
+    const Outcome o = simulate_approach(sc.model, sc.run);
+    INFO("status " << status_name(o.status) << ": " << o.reason);
+    CHECK(o.status == RunStatus::kAbortedClear);
+    REQUIRE(o.abort_time);
+    CHECK(*o.abort_time == doctest::Approx(1000.0).epsilon(1e-3));
+    CHECK_FALSE(o.time_to_connect);
+  }
+
   TEST_CASE("a departure lets go and backs clear of the facility") {
     const auto sc = bundled_case("departure");
     const Outcome o = simulate_approach(sc.model, sc.run);
