@@ -1,5 +1,10 @@
 # offrisk (executable): the CLI11 front end, one file per subcommand.
-add_executable(offrisk main.cpp cmd_loads.cpp cmd_matrix.cpp cmd_run.cpp cmd_sim.cpp cmd_trial.cpp cmd_validate.cpp)
+add_executable(offrisk main.cpp cmd_loads.cpp cmd_matrix.cpp cmd_run.cpp cmd_sim.cpp cmd_trial.cpp cmd_validate.cpp mpi.cpp)
 target_compile_definitions(offrisk PRIVATE OFFRISK_VERSION="${PROJECT_VERSION}")
 target_link_libraries(offrisk PRIVATE offrisk::engine offrisk::scenarios offrisk::risk offrisk::db offrisk::reports TBB::tbb
                       CLI11::CLI11 fmt::fmt offrisk::warnings)
+# MPI (OpenMPI): optional, on when found (tools/mpi.hpp).
+if(OFFRISK_WITH_MPI AND MPI_CXX_FOUND)
+  target_link_libraries(offrisk PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(offrisk PRIVATE OFFRISK_HAVE_MPI)
+endif()

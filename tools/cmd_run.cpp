@@ -2,7 +2,9 @@
 // (cli.md, campaign.md §3-4). The campaign is loaded and checked before the store is
 // touched, so a bad file creates no database. Results are committed one batch per
 // transaction; running again on the same store skips the stored keys. Ctrl-C finishes the
-// runs in flight, commits them and exits with status 3 (campaign incomplete).
+// runs in flight, commits them and exits with status 3 (campaign incomplete). Under MPI
+// (tools/mpi.hpp) rank 0 is the only writer and the launcher owns Ctrl-C: an interrupted
+// job keeps every committed block and is finished by running it again.
 #include <atomic>
 #include <cmath>
 #include <chrono>
@@ -10,6 +12,7 @@
 #include <cstdio>
 #include <ctime>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 #include <unordered_set>
@@ -28,6 +31,7 @@
 #include "risk/scheduler.hpp"
 #include "scenarios/campaign_file.hpp"
 #include "tools/commands.hpp"
+#include "tools/mpi.hpp"
 
 namespace offrisk::tools {
 namespace {
@@ -117,13 +121,9 @@ void write_campaign(db::Database& store, const scenarios::Campaign& c, const ris
   tx.commit();
 }
 
-void run_campaign(const RunOptions& o) {
-  // everything about the input is checked before the store is opened
-  const scenarios::Campaign c = scenarios::load_campaign(o.campaign);
-  const risk::Matrix m = risk::expand_matrix(c);
-  const std::string hash = input_hash(c);
-
-  db::Database store(o.db);
+// the Cases of m not yet in the store, in matrix order
+std::vector<std::size_t> open_store(const RunOptions& o, db::Database& store, const scenarios::Campaign& c,
+                                    const risk::Matrix& m, const std::string& hash, std::size_t& done_before) {
   db::migrate(store);
   {
     db::Statement q(store, "SELECT input_hash FROM campaign LIMIT 1");
@@ -138,21 +138,60 @@ void run_campaign(const RunOptions& o) {
       write_campaign(store, c, m, hash);
     }
   }
-
   const std::unordered_set<std::string> done = db::stored_keys(store);
   std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < m.cases.size(); ++i)
     if (!done.count(risk::key_text(m.cases[i].key))) todo.push_back(i);
+  done_before = m.cases.size() - todo.size();
+  return todo;
+}
+
+// a rank > 0 of a distributed run: rank 0 says whether to go on and what is left to run
+void run_worker(const RunOptions& o, const scenarios::Campaign& c, const risk::Matrix& m) {
+  const long long status = mpi::broadcast(0);
+  if (status != 0) throw SilentExit(static_cast<int>(status));  // rank 0 reports why
+  std::vector<std::size_t> todo;
+  mpi::broadcast(todo);
+  const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  mpi::run_distributed(c, m, todo, o.batch, {});
+}
+
+void run_campaign(const RunOptions& o) {
+  // everything about the input is checked before the store is opened (on every rank)
+  const scenarios::Campaign c = scenarios::load_campaign(o.campaign);
+  const risk::Matrix m = risk::expand_matrix(c);
+  const std::string hash = input_hash(c);
+  const bool distributed = mpi::distributed();
+  if (distributed && mpi::rank() != 0) return run_worker(o, c, m);
+
+  std::optional<db::Database> store;
+  std::vector<std::size_t> todo;
+  std::size_t done_before = 0;
+  try {
+    store.emplace(o.db);
+    todo = open_store(o, *store, c, m, hash, done_before);
+  } catch (const UsageError&) {
+    if (distributed) mpi::broadcast(2);
+    throw;
+  } catch (...) {
+    if (distributed) mpi::broadcast(1);
+    throw;
+  }
+  if (distributed) {
+    mpi::broadcast(0);
+    mpi::broadcast(todo);
+  }
 
   const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-  std::signal(SIGINT, on_sigint);
+  if (!distributed) std::signal(SIGINT, on_sigint);  // under MPI the launcher owns Ctrl-C
   const bool tty = isatty(2);
   const auto start = std::chrono::steady_clock::now();
   auto last_report = start;
   std::size_t ran = 0, failed = 0, collisions = 0, near_misses = 0;
   std::vector<db::StoredOutcome> batch;
-  risk::run_cases(c, m, todo, o.batch, [&](std::vector<risk::CaseResult>& results) {
+  const auto sink = [&](std::vector<risk::CaseResult>& results) {
     batch.clear();
     for (risk::CaseResult& r : results) {
       const engine::RunStatus s = r.outcome.status;
@@ -161,7 +200,7 @@ void run_campaign(const RunOptions& o) {
       near_misses += s == engine::RunStatus::kNearMiss;
       batch.push_back({risk::key_text(r.key), r.outcome, std::move(r.trace)});
     }
-    db::write_outcomes(store, batch);  // one transaction: a kill loses at most this batch
+    db::write_outcomes(*store, batch);  // one transaction: a kill loses at most this batch
     ran += results.size();
     const auto now = std::chrono::steady_clock::now();
     const double wall = std::chrono::duration<double>(now - start).count();
@@ -169,26 +208,35 @@ void run_campaign(const RunOptions& o) {
       const double rate = wall > 0.0 ? static_cast<double>(ran) / wall : 0.0;
       const double eta = rate > 0.0 ? static_cast<double>(todo.size() - ran) / rate : 0.0;
       std::fprintf(stderr, "%s%zu/%zu runs (%zu done before), %.1f runs/s, ETA %.0f s, %zu collisions, %zu near misses%s",
-                   tty ? "\r" : "", done.size() + ran, m.cases.size(), done.size(), rate, eta, collisions, near_misses,
+                   tty ? "\r" : "", done_before + ran, m.cases.size(), done_before, rate, eta, collisions, near_misses,
                    tty ? "   " : "\n");
       last_report = now;
     }
-  }, [] { return g_interrupted.load(); });
+  };
+  if (distributed) {
+    mpi::run_distributed(c, m, todo, o.batch, sink);
+  } else {
+    risk::run_cases(c, m, todo, o.batch, sink, [] { return g_interrupted.load(); });
+  }
   if (tty) std::fputc('\n', stderr);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
+  const std::size_t stored = done_before + ran;
   if (o.json) {
     reports::JsonObject j;
-    j.add("runs_done", static_cast<long long>(done.size() + ran)).add("runs_total", static_cast<long long>(m.cases.size()))
+    j.add("runs_done", static_cast<long long>(stored)).add("runs_total", static_cast<long long>(m.cases.size()))
         .add("runs_this_time", static_cast<long long>(ran)).add("runs_failed", static_cast<long long>(failed))
         .add("collisions", static_cast<long long>(collisions)).add("near_misses", static_cast<long long>(near_misses))
-        .add("wall_s", wall).add("complete", done.size() + ran == m.cases.size());
+        .add("wall_s", wall).add("complete", stored == m.cases.size())
+        .add("ranks", static_cast<long long>(mpi::size()));
     std::printf("%s\n", j.str().c_str());
   } else {
-    std::printf("%s", fmt::format("{}: {}/{} runs stored ({} this time in {:.1f} s on {} threads), {} diverged or timed out\n",
-                                  o.db, done.size() + ran, m.cases.size(), ran, wall, threads, failed).c_str());
+    const std::string where = distributed ? fmt::format("{} ranks x {} threads", mpi::size(), threads)
+                                          : fmt::format("{} threads", threads);
+    std::printf("%s", fmt::format("{}: {}/{} runs stored ({} this time in {:.1f} s on {}), {} diverged or timed out\n",
+                                  o.db, stored, m.cases.size(), ran, wall, where, failed).c_str());
   }
-  if (done.size() + ran < m.cases.size()) throw CampaignIncomplete("interrupted: the campaign is incomplete; run again to finish it");
+  if (stored < m.cases.size()) throw CampaignIncomplete("interrupted: the campaign is incomplete; run again to finish it");
 }
 
 }  // namespace

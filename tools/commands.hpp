@@ -22,6 +22,17 @@ class CampaignIncomplete : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A rank of a distributed run that stops because rank 0 reported the problem: exit with
+/// this status and print nothing.
+class SilentExit {
+ public:
+  explicit SilentExit(int status) : status_(status) {}
+  int status() const { return status_; }
+
+ private:
+  int status_;
+};
+
 void register_validate(CLI::App& app);
 void register_run(CLI::App& app);
 void register_trial(CLI::App& app);

@@ -10,6 +10,7 @@
 
 #include "scenarios/error.hpp"
 #include "tools/commands.hpp"
+#include "tools/mpi.hpp"
 
 #ifndef OFFRISK_VERSION
 #define OFFRISK_VERSION "unknown"
@@ -28,6 +29,8 @@ void write_file(const std::string& path, const std::string& text) {
 
 int main(int argc, char** argv) {
   using namespace offrisk;
+  tools::mpi::Session mpi(argc, argv);  // MPI only when launched by mpirun / srun
+  const bool quiet = tools::mpi::rank() != 0;  // one rank reports a problem every rank sees
   CLI::App app{"offrisk: fast-time simulation and risk assessment of offshore offloading"};
   app.set_version_flag("--version", std::string("offrisk ") + OFFRISK_VERSION);
   app.require_subcommand(1);
@@ -44,7 +47,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return 2;
+  } catch (const tools::SilentExit& e) {
+    return e.status();
   } catch (const scenarios::InputError& e) {
+    if (quiet) return 2;
     std::fputs(e.what(), stderr);
     std::fputc('\n', stderr);
     return 2;
@@ -56,6 +62,7 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "offrisk: error: %s\n", e.what());
+    if (tools::mpi::distributed()) tools::mpi::abort_job(1);  // the other ranks may be waiting on this one
     return 1;
   }
   return 0;

@@ -14,6 +14,7 @@ packages=(
   libtomlplusplus-dev                # toml++ 3.3 (input files)
   doctest-dev                        # doctest (tests)
   libbenchmark-dev                   # Google Benchmark (benchmarks)
+  openmpi-bin libopenmpi-dev         # OpenMPI 4.1 (offrisk run across machines; optional at build time)
 )
 missing=()
 for p in "${packages[@]}"; do
