@@ -207,8 +207,13 @@ void run_campaign(const RunOptions& o) {
     if (tty || std::chrono::duration<double>(now - last_report).count() >= 5.0 || ran == todo.size()) {
       const double rate = wall > 0.0 ? static_cast<double>(ran) / wall : 0.0;
       const double eta = rate > 0.0 ? static_cast<double>(todo.size() - ran) / rate : 0.0;
+      std::string bar;  // a live bar on a terminal; a plain line every few seconds in a log
+      if (tty) {
+        const std::size_t width = 30, filled = width * (done_before + ran) / std::max<std::size_t>(m.cases.size(), 1);
+        bar = "\r[" + std::string(filled, '#') + std::string(width - filled, ' ') + "] ";
+      }
       std::fprintf(stderr, "%s%zu/%zu runs (%zu done before), %.1f runs/s, ETA %.0f s, %zu collisions, %zu near misses%s",
-                   tty ? "\r" : "", done_before + ran, m.cases.size(), done_before, rate, eta, collisions, near_misses,
+                   bar.c_str(), done_before + ran, m.cases.size(), done_before, rate, eta, collisions, near_misses,
                    tty ? "   " : "\n");
       last_report = now;
     }
