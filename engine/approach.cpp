@@ -190,8 +190,13 @@ Outcome simulate_approach(const ApproachModel& m, const ApproachCase& c,
     }
 
     if (phase == Phase::kEmergency) {
-      // out of the domain and not closing on the facility for clear_time: clear
-      const bool clear = last_distance - moved > domain_reach && u_track <= 0.01;
+      // out of the domain and not closing on the facility for clear_time: clear. Not
+      // closing: stopped along the track, or the range to the facility opening (a tanker
+      // set past the facility and drifting on is clear too)
+      const Eigen::Vector2d r_n = Eigen::Vector2d(x[kX], x[kY]) - m.facility.position_n;
+      const Eigen::Vector2d v_n(x[kU] * std::cos(x[kPsi]) - x[kV] * std::sin(x[kPsi]),
+                                x[kU] * std::sin(x[kPsi]) + x[kV] * std::cos(x[kPsi]));
+      const bool clear = last_distance - moved > domain_reach && (u_track <= 0.01 || r_n.dot(v_n) > 0.0);
       if (!clear) clear_since = -1.0;
       else if (clear_since < 0.0) clear_since = s.time;
       if (clear_since >= 0.0 && s.time - clear_since >= fail.p.clear_time) {

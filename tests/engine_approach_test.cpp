@@ -94,6 +94,26 @@ TEST_SUITE("engine/approach") {
     CHECK_FALSE(o.time_to_connect);
   }
 
+  TEST_CASE("a tanker set past the facility after a failure ends clear once the range opens") {
+    // a default-campaign cell that used to time out: the tide rip at 1000 m sets the
+    // tanker along the track past the FPSO at ~700 m, drifting on; it is clear, not closing
+    auto sc = bundled_case("calm");
+    Environment& e = sc.run.env;
+    e.wind_speed = 25.0 * kKnot;
+    e.wind_from = 305.0 * kDeg;
+    e.hs = 2.5;
+    e.tp = 10.0;
+    e.waves_from = 65.0 * kDeg;
+    e.current_n = 1.0 * kKnot * Eigen::Vector2d(std::cos(185.0 * kDeg), std::sin(185.0 * kDeg));
+    sc.run.failure.type = FailureType::kTideRip;
+    sc.run.failure.at_distance = 1000.0;
+    const Outcome o = simulate_approach(sc.model, sc.run);
+    INFO("status " << status_name(o.status) << ": " << o.reason);
+    CHECK(o.status == RunStatus::kAbortedClear);
+    REQUIRE(o.failure_time);
+    CHECK(o.min_distance > sc.model.facility.domain_margin);
+  }
+
   TEST_CASE("a departure lets go and backs clear of the facility") {
     const auto sc = bundled_case("departure");
     const Outcome o = simulate_approach(sc.model, sc.run);
