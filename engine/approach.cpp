@@ -155,7 +155,8 @@ Outcome simulate_approach(const ApproachModel& m, const ApproachCase& c,
       hawser.connected = false;  // let go
     }
     if (phase == Phase::kApproach && !out.abort_time &&
-        ((sc.abort_cross_track > 0.0 && std::abs(across) > sc.abort_cross_track) ||
+        ((sc.abort_cross_track > 0.0 &&
+          std::abs(across) > sc.abort_cross_track + std::max(d, 0.0) * std::tan(sc.abort_corridor)) ||
          (sc.abort_after > 0.0 && s.time >= sc.abort_after))) {
       out.abort_time = s.time;  // the approach is called off (operational abort)
       phase = Phase::kEmergency;

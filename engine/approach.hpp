@@ -16,7 +16,8 @@
 // backs away along the track until d >= depart_distance.
 // Operational abort: an approach that cannot be completed is called off, as offloading
 // procedures require (abort criteria on the position relative to the planned track and on
-// time): when the bow is more than abort_cross_track off the track, or abort_after has
+// time): when the bow is more than abort_cross_track + d tan(abort_corridor) off the track
+// (a funnel narrowing to the connection point), or abort_after has
 // passed without a connection, the mooring master follows the emergency procedure of
 // failure.hpp (no failure needed) and the run ends `aborted_clear` once clear — or a near
 // miss or collision on the way out. Without it such a run would only time out and its
@@ -61,6 +62,7 @@ struct ApproachScenario {
   double depart_speed = 0.0;       ///< astern speed asked for when departing [m/s], > 0
   double area_radius = 0.0;        ///< the manoeuvring area: a circle about the connection point [m]
   double abort_cross_track = 0.0;  ///< the mooring master calls the approach off when the bow is further off the track [m]; 0: never
+  double abort_corridor = 0.0;     ///< ... widened by d tan(this) at distance to go d: a funnel [rad]
   double abort_after = 0.0;        ///< ... or when not connected this long after the start [s]; 0: never
   double dt = 0.5;                 ///< time step [s]
   double max_duration = 0.0;       ///< timeout [s]

@@ -70,6 +70,7 @@ void read_approach(Section& root, eng::ApproachScenario& a) {
     a.connect_speed = s->number("connect_speed_knots", kPositive).value_or(1.0) * eng::kKnot;
     a.hold_duration = s->number("hold_duration_s", kNonNegative).value_or(0.0);
     a.abort_cross_track = s->optional_number("abort_cross_track_m", kNonNegative).value_or(0.0);
+    a.abort_corridor = s->optional_number("abort_corridor_deg", Range{0.0, 60.0, true, true}).value_or(0.0) * eng::kDeg;
     a.abort_after = s->optional_number("abort_after_s", kNonNegative).value_or(0.0);
     s->forbid("depart_distance_m", "only for kind = \"departure\"");
     s->forbid("depart_speed_knots", "only for kind = \"departure\"");
@@ -78,7 +79,7 @@ void read_approach(Section& root, eng::ApproachScenario& a) {
     a.depart_speed = s->number("depart_speed_knots", kPositive).value_or(1.0) * eng::kKnot;
     for (const char* k : {"start_distance_m", "start_speed_knots", "speed_distance_m", "speed_knots",
                           "tug_fast_distance_m", "connect_tolerance_m", "connect_speed_knots", "hold_duration_s",
-                          "abort_cross_track_m", "abort_after_s"}) {
+                          "abort_cross_track_m", "abort_corridor_deg", "abort_after_s"}) {
       s->forbid(k, "only for kind = \"approach\"");
     }
   }
