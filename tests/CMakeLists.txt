@@ -45,6 +45,12 @@ offrisk_test(offrisk_cli_tests
   tools_cli_test.cpp)
 add_dependencies(offrisk_cli_tests offrisk)
 
+# `offrisk run` on the small campaign of tests/data: runs the binary, reads its stores
+offrisk_test(offrisk_campaign_tests
+  tools_campaign_test.cpp)
+target_link_libraries(offrisk_campaign_tests PRIVATE SQLite::SQLite3)
+add_dependencies(offrisk_campaign_tests offrisk)
+
 # counts every operator new of the process: its own binary, run single-threaded
 offrisk_test(offrisk_allocation_tests engine_no_allocation_test.cpp)
 

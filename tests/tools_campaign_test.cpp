@@ -1,0 +1,331 @@
+// tools/: `offrisk run` on a small campaign (issue 5, "Must hold"; campaign.md §3-4):
+// 1 thread and 4 threads store bit-identical Outcomes; a run killed with kill -9 or
+// stopped with Ctrl-C part way and run again stores what an uninterrupted run stores, each
+// key once; the store opens read-only while a campaign writes to it, and is intact after a
+// kill; a diverging Case is stored with its status and reason; a bad campaign file creates
+// or touches no store. Runs the built binary (posix_spawn, output to temporary files, so
+// the test stays silent) and reads the stores with the SQLite C API, as a user would.
+#include <doctest/doctest.h>
+
+#include <sqlite3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "tests/support.hpp"
+#include "tests/temp_file.hpp"
+
+extern char** environ;
+
+using offrisk::testing::source_path;
+using offrisk::testing::TempFile;
+
+namespace {
+
+constexpr std::int64_t kCases = 56;  // small_campaign.toml: 8 environments x (1 + 3 x 2)
+
+std::string data_file(const std::string& name) { return source_path("tests/data/" + name); }
+const std::string kSmall = data_file("small_campaign.toml");
+const std::string kDiverging = data_file("small_campaign_diverging.toml");
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct Run {
+  int status;  // the exit status; -1 when the child did not exit (killed by a signal)
+  std::string out, err;
+};
+
+// offrisk started in the background, its stdout and stderr going to temporary files
+// (TempFile: a unique path under /tmp, removed with the Child)
+struct Child {
+  pid_t pid = -1;
+  TempFile out{"stdout"}, err{"stderr"};
+
+  explicit Child(const std::vector<std::string>& args) {
+    std::vector<std::string> argv_text{OFFRISK_BINARY};
+    argv_text.insert(argv_text.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& a : argv_text) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t files;
+    posix_spawn_file_actions_init(&files);
+    posix_spawn_file_actions_addopen(&files, 1, out.path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&files, 2, err.path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int rc = posix_spawn(&pid, argv[0], &files, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&files);
+    REQUIRE(rc == 0);
+  }
+  // true once the child has ended (then raw holds its wait status)
+  bool ended(int& raw) const { return waitpid(pid, &raw, WNOHANG) == pid; }
+  Run wait(int raw = -1) const {
+    if (raw == -1) REQUIRE(waitpid(pid, &raw, 0) == pid);
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out.path), slurp(err.path)};
+  }
+};
+
+Run run_offrisk(const std::vector<std::string>& args) { return Child(args).wait(); }
+
+// A connection of our own, as `sqlite3` would open the store; read-only unless told.
+struct Connection {
+  sqlite3* db = nullptr;
+  explicit Connection(const std::string& path, int flags = SQLITE_OPEN_READONLY) {
+    if (sqlite3_open_v2(path.c_str(), &db, flags, nullptr) != SQLITE_OK) {
+      sqlite3_close(db);
+      db = nullptr;
+    } else {
+      sqlite3_busy_timeout(db, 2000);
+    }
+  }
+  ~Connection() { sqlite3_close(db); }
+  Connection(const Connection&) = delete;
+  Connection& operator=(const Connection&) = delete;
+
+  // every row of sql, each column as text: REALs as the hex of their 64 bits, so that two
+  // dumps compare bit for bit; "?" when the query fails (no store yet, no tables yet)
+  std::vector<std::string> rows(const std::string& sql) const {
+    sqlite3_stmt* st = nullptr;
+    if (!db || sqlite3_prepare_v2(db, sql.c_str(), -1, &st, nullptr) != SQLITE_OK) {
+      sqlite3_finalize(st);
+      return {"?"};
+    }
+    std::vector<std::string> out;
+    int rc;
+    while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+      std::string row;
+      for (int i = 0; i < sqlite3_column_count(st); ++i) {
+        switch (sqlite3_column_type(st, i)) {
+          case SQLITE_NULL: row += "NULL"; break;
+          case SQLITE_INTEGER: row += std::to_string(sqlite3_column_int64(st, i)); break;
+          case SQLITE_FLOAT: {
+            const double x = sqlite3_column_double(st, i);
+            std::uint64_t bits;
+            std::memcpy(&bits, &x, sizeof bits);
+            char hex[24];
+            std::snprintf(hex, sizeof hex, "r%016llx", static_cast<unsigned long long>(bits));
+            row += hex;
+            break;
+          }
+          default: row += reinterpret_cast<const char*>(sqlite3_column_text(st, i)); break;
+        }
+        row += '|';
+      }
+      out.push_back(row);
+    }
+    sqlite3_finalize(st);
+    if (rc != SQLITE_DONE) return {"?"};
+    return out;
+  }
+  // the one integer sql returns; -1 when the query fails
+  std::int64_t number(const std::string& sql) const {
+    const std::vector<std::string> r = rows(sql);
+    if (r.size() != 1 || r[0] == "?") return -1;
+    return std::stoll(r[0]);
+  }
+};
+
+std::int64_t count(const std::string& store, const std::string& sql) { return Connection(store).number(sql); }
+
+// what the tests compare between two stores: every column of every Outcome and trace sample
+std::vector<std::string> results(const std::string& store) {
+  const Connection c(store);
+  std::vector<std::string> r = c.rows("SELECT * FROM outcome ORDER BY case_key");
+  for (std::string& row : c.rows("SELECT * FROM trace_sample ORDER BY case_key, time_s")) r.push_back(std::move(row));
+  return r;
+}
+
+// the Outcomes of an uninterrupted run of the small campaign (2 threads, default batches)
+std::vector<std::string> uninterrupted_results() {
+  const TempFile store("uninterrupted");
+  const Run r = run_offrisk({"run", kSmall, "--db", store.path, "--threads", "2", "--json"});
+  REQUIRE(r.status == 0);
+  return results(store.path);
+}
+
+// every key of the matrix has exactly one Outcome
+void check_complete(const std::string& store) {
+  CHECK(count(store, "SELECT count(*) FROM run_case") == kCases);
+  CHECK(count(store, "SELECT count(*) FROM outcome") == kCases);
+  CHECK(count(store, "SELECT count(DISTINCT case_key) FROM outcome") == kCases);
+  CHECK(count(store, "SELECT count(*) FROM run_case WHERE case_key NOT IN (SELECT case_key FROM outcome)") == 0);
+}
+
+// Starts the small campaign in small batches on one thread, waits until the store holds
+// some Outcomes but not all (read through a read-only connection while the child writes),
+// then sends it sig. part_way is false when the child finished before the signal could
+// stop it part way (the caller then tries again on a fresh store).
+struct Interrupted {
+  bool part_way = false;
+  Run run;
+};
+Interrupted interrupt_part_way(const std::string& store, int sig) {
+  Child child({"run", kSmall, "--db", store, "--threads", "1", "--batch", "4", "--json"});
+  int raw = 0;
+  for (;;) {
+    if (child.ended(raw)) return {false, child.wait(raw)};  // done before we saw it part way
+    const Connection reader(store);
+    const std::int64_t n = reader.number("SELECT count(*) FROM outcome");
+    if (n > 0 && n < kCases) {
+      // the store opens while the campaign writes to it, and is in WAL mode
+      CHECK(reader.rows("PRAGMA journal_mode") == std::vector<std::string>{"wal|"});
+      kill(child.pid, sig);
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  Interrupted got{true, child.wait()};
+  got.part_way = count(store, "SELECT count(*) FROM outcome") < kCases;
+  return got;
+}
+
+}  // namespace
+
+TEST_SUITE("tools/campaign") {
+  TEST_CASE("one thread and four threads store bit-identical outcomes and traces") {
+    const TempFile one("one_thread"), four("four_threads");
+    const Run r1 = run_offrisk({"run", kSmall, "--db", one.path, "--threads", "1", "--json"});
+    const Run r4 = run_offrisk({"run", kSmall, "--db", four.path, "--threads", "4", "--batch", "5", "--json"});
+    REQUIRE(r1.status == 0);
+    REQUIRE(r4.status == 0);
+    CHECK(contains(r1.out, "\"runs_this_time\": 56"));
+    check_complete(one.path);
+    const std::vector<std::string> a = results(one.path), b = results(four.path);
+    CHECK(a.size() > static_cast<std::size_t>(kCases));  // some Case left a trace: traces are compared too
+    CHECK(a == b);
+    // the campaign is not trivial: its Outcomes differ in status
+    CHECK(count(one.path, "SELECT count(DISTINCT status) FROM outcome") > 1);
+  }
+
+  TEST_CASE("a run killed with kill -9 part way and run again stores the outcomes of an uninterrupted run, each key once") {
+    const std::vector<std::string> reference = uninterrupted_results();
+    bool part_way = false;
+    for (int attempt = 0; attempt < 5 && !part_way; ++attempt) {
+      const TempFile store("killed");
+      const Interrupted k = interrupt_part_way(store.path, SIGKILL);
+      if (!k.part_way) continue;  // it finished before the kill landed: try a fresh store
+      part_way = true;
+      CHECK(k.run.status == -1);  // killed, not exited
+      const std::int64_t kept = count(store.path, "SELECT count(*) FROM outcome");
+      CHECK(Connection(store.path, SQLITE_OPEN_READWRITE).rows("PRAGMA integrity_check") ==  // as `sqlite3 runs.db` opens it
+            std::vector<std::string>{"ok|"});
+      CHECK(kept > 0);
+      CHECK(kept % 4 == 0);  // whole batches of 4: the kill lost at most the batch in flight
+      const Run again = run_offrisk({"run", kSmall, "--db", store.path, "--threads", "2", "--json"});
+      CHECK(again.status == 0);
+      CHECK(contains(again.out, "\"runs_this_time\": " + std::to_string(kCases - kept) + ","));
+      check_complete(store.path);
+      CHECK(results(store.path) == reference);
+    }
+    CHECK(part_way);
+  }
+
+  TEST_CASE("Ctrl-C part way exits with status 3 after committing whole batches, and a rerun completes with the same outcomes") {
+    const std::vector<std::string> reference = uninterrupted_results();
+    bool part_way = false;
+    for (int attempt = 0; attempt < 5 && !part_way; ++attempt) {
+      const TempFile store("interrupted");
+      const Interrupted k = interrupt_part_way(store.path, SIGINT);
+      if (!k.part_way) continue;  // the last batch was already under way: try a fresh store
+      part_way = true;
+      CHECK(k.run.status == 3);
+      CHECK(contains(k.run.out, "\"complete\": false"));
+      CHECK(contains(k.run.err, "incomplete"));
+      CHECK(Connection(store.path, SQLITE_OPEN_READWRITE).rows("PRAGMA integrity_check") == std::vector<std::string>{"ok|"});
+      const std::int64_t kept = count(store.path, "SELECT count(*) FROM outcome");
+      CHECK(kept % 4 == 0);
+      CHECK(contains(k.run.out, "\"runs_this_time\": " + std::to_string(kept) + ","));
+      const Run again = run_offrisk({"run", kSmall, "--db", store.path, "--json"});
+      CHECK(again.status == 0);
+      CHECK(contains(again.out, "\"complete\": true"));
+      check_complete(store.path);
+      CHECK(results(store.path) == reference);
+    }
+    CHECK(part_way);
+  }
+
+  TEST_CASE("a bad campaign file exits with status 2 and a file:line:col message, and creates or touches no store") {
+    const TempFile good("good");
+    REQUIRE(run_offrisk({"run", kSmall, "--db", good.path}).status == 0);
+    const std::string before = slurp(good.path);
+    REQUIRE(!before.empty());
+    struct Bad {
+      const char* file;
+      std::string says;
+    };
+    for (const Bad& b : {Bad{"bad_campaign_negative_probability.toml",
+                             data_file("bad_campaign_negative_probability.toml") +
+                                 ":50:28: failure[0].probability_per_approach: out of range (got -0.001, expected in [0, 1])"},
+                         Bad{"bad_campaign_sectors_sum.toml", data_file("bad_campaign_sectors_sum.toml") +
+                                                                  ":35:15: climate.wind.probability: probabilities do not sum to 1"},
+                         Bad{"bad_campaign_unknown_failure.toml",
+                             data_file("bad_campaign_unknown_failure.toml") + ":55:8: failure[1].type: not a valid choice"},
+                         Bad{"bad_campaign_missing_scenario.toml", data_file("no_such_scenario.toml") + ":0:0: cannot open"},
+                         Bad{"bad_campaign_unknown_vessel.toml", "no_such_vessel.toml:0:0: cannot open"}}) {
+      CAPTURE(b.file);
+      const TempFile fresh("never_created");
+      const Run r = run_offrisk({"run", data_file(b.file), "--db", fresh.path});
+      CHECK(r.status == 2);
+      CHECK(contains(r.err, b.says));
+      CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+      for (const char* suffix : {"", "-wal", "-shm", "-journal"}) CHECK_FALSE(std::filesystem::exists(fresh.path + suffix));
+      const Run on_good = run_offrisk({"run", data_file(b.file), "--db", good.path});
+      CHECK(on_good.status == 2);
+      CHECK(slurp(good.path) == before);
+      CHECK_FALSE(std::filesystem::exists(good.path + "-wal"));
+    }
+  }
+
+  TEST_CASE("a diverging Case is stored with its status and reason, and the campaign completes") {
+    const TempFile store("diverging");
+    const Run r = run_offrisk({"run", kDiverging, "--db", store.path, "--json"});
+    CAPTURE(r.err);
+    REQUIRE(r.status == 0);
+    CHECK(contains(r.out, "\"complete\": true"));
+    check_complete(store.path);
+    const std::int64_t diverged = count(store.path, "SELECT count(*) FROM outcome WHERE status = 'diverged'");
+    CHECK(diverged == kCases / 2);  // the absurd wind sector's Cases, all of them
+    CHECK(count(store.path, "SELECT count(*) FROM outcome WHERE status = 'diverged' AND reason <> ''") == diverged);
+    CHECK(count(store.path, "SELECT count(*) FROM outcome o JOIN run_case USING (case_key) JOIN environment_cell e "
+                            "USING (cell_id) WHERE o.status = 'diverged' AND e.wind_sector <> 1") == 0);
+    CHECK(count(store.path, "SELECT count(DISTINCT status) FROM outcome WHERE status <> 'diverged'") >= 1);
+  }
+
+  TEST_CASE("running again on a complete store runs nothing, and a store of another campaign is refused untouched") {
+    const TempFile store("complete");
+    REQUIRE(run_offrisk({"run", kSmall, "--db", store.path}).status == 0);
+    const std::vector<std::string> first = results(store.path);
+    const Run again = run_offrisk({"run", kSmall, "--db", store.path, "--json"});
+    CHECK(again.status == 0);
+    CHECK(contains(again.out, "\"runs_this_time\": 0,"));
+    CHECK(contains(again.out, "\"complete\": true"));
+    CHECK(results(store.path) == first);
+
+    const std::string before = slurp(store.path);
+    const Run other = run_offrisk({"run", kDiverging, "--db", store.path, "--json"});
+    CHECK(other.status == 2);
+    CHECK(contains(other.err, "--db " + store.path + ": the store holds another campaign"));
+    CHECK(std::count(other.err.begin(), other.err.end(), '\n') == 1);
+    CHECK(slurp(store.path) == before);
+    CHECK(results(store.path) == first);
+  }
+}
