@@ -328,4 +328,22 @@ TEST_SUITE("tools/campaign") {
     CHECK(slurp(store.path) == before);
     CHECK(results(store.path) == first);
   }
+
+  TEST_CASE("an incomplete store made by another engine version is refused untouched, so two engines' Outcomes never mix") {
+    const TempFile store("other_engine");
+    REQUIRE(run_offrisk({"run", kDiverging, "--db", store.path}).status == 0);
+    {
+      const Connection c(store.path, SQLITE_OPEN_READWRITE);  // an older engine's store, half done
+      CHECK(c.rows("UPDATE campaign SET engine_version = 'offrisk-engine/0'").empty());
+      CHECK(c.rows("DELETE FROM outcome WHERE case_key NOT IN (SELECT case_key FROM trace_sample) AND rowid % 2 = 0").empty());
+    }
+    const std::int64_t kept = count(store.path, "SELECT count(*) FROM outcome");
+    REQUIRE(kept < kCases);
+    const std::string before = slurp(store.path);
+    const Run r = run_offrisk({"run", kDiverging, "--db", store.path, "--json"});
+    CHECK(r.status == 2);
+    CHECK(contains(r.err, "--db " + store.path + ": the store was made by another engine (got offrisk-engine/0, expected "));
+    CHECK(slurp(store.path) == before);
+    CHECK(count(store.path, "SELECT count(*) FROM outcome") == kept);
+  }
 }

@@ -126,12 +126,18 @@ void run_campaign(const RunOptions& o) {
   db::Database store(o.db);
   db::migrate(store);
   {
-    db::Statement q(store, "SELECT input_hash FROM campaign LIMIT 1");
+    db::Statement q(store, "SELECT input_hash, engine_version FROM campaign LIMIT 1");
     if (q.step()) {
       const std::string stored = q.column_text(0);
       if (stored != hash) {
         throw UsageError(fmt::format("--db {}: the store holds another campaign (got inputs {}, expected {})", o.db,
                                      stored, hash));
+      }
+      // another engine's Outcomes must not be mixed with this one's (its keys differ too)
+      const std::string engine = q.column_text(1);
+      if (engine != risk::kEngineModelVersion) {
+        throw UsageError(fmt::format("--db {}: the store was made by another engine (got {}, expected {}); run into a new store",
+                                     o.db, engine, risk::kEngineModelVersion));
       }
     } else {
       q.reset();
