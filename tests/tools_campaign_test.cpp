@@ -265,7 +265,7 @@ TEST_SUITE("tools/campaign") {
 
   TEST_CASE("a bad campaign file exits with status 2 and a file:line:col message, and creates or touches no store") {
     const TempFile good("good");
-    REQUIRE(run_offrisk({"run", kSmall, "--db", good.path}).status == 0);
+    REQUIRE(run_offrisk({"run", kDiverging, "--db", good.path}).status == 0);  // the cheaper campaign: half its Cases end at once
     const std::string before = slurp(good.path);
     REQUIRE(!before.empty());
     struct Bad {
@@ -312,16 +312,16 @@ TEST_SUITE("tools/campaign") {
 
   TEST_CASE("running again on a complete store runs nothing, and a store of another campaign is refused untouched") {
     const TempFile store("complete");
-    REQUIRE(run_offrisk({"run", kSmall, "--db", store.path}).status == 0);
+    REQUIRE(run_offrisk({"run", kDiverging, "--db", store.path}).status == 0);
     const std::vector<std::string> first = results(store.path);
-    const Run again = run_offrisk({"run", kSmall, "--db", store.path, "--json"});
+    const Run again = run_offrisk({"run", kDiverging, "--db", store.path, "--json"});
     CHECK(again.status == 0);
     CHECK(contains(again.out, "\"runs_this_time\": 0,"));
     CHECK(contains(again.out, "\"complete\": true"));
     CHECK(results(store.path) == first);
 
     const std::string before = slurp(store.path);
-    const Run other = run_offrisk({"run", kDiverging, "--db", store.path, "--json"});
+    const Run other = run_offrisk({"run", kSmall, "--db", store.path, "--json"});
     CHECK(other.status == 2);
     CHECK(contains(other.err, "--db " + store.path + ": the store holds another campaign"));
     CHECK(std::count(other.err.begin(), other.err.end(), '\n') == 1);
