@@ -51,6 +51,9 @@ offrisk_test(offrisk_campaign_tests
   tools_campaign_test.cpp)
 target_link_libraries(offrisk_campaign_tests PRIVATE SQLite::SQLite3)
 add_dependencies(offrisk_campaign_tests offrisk)
+if(OFFRISK_WITH_MPI AND MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+  target_compile_definitions(offrisk_campaign_tests PRIVATE OFFRISK_MPIRUN="${MPIEXEC_EXECUTABLE}")
+endif()
 
 # counts every operator new of the process: its own binary, run single-threaded
 offrisk_test(offrisk_allocation_tests engine_no_allocation_test.cpp)

@@ -62,8 +62,9 @@ struct Child {
   pid_t pid = -1;
   TempFile out{"stdout"}, err{"stderr"};
 
-  explicit Child(const std::vector<std::string>& args) {
-    std::vector<std::string> argv_text{OFFRISK_BINARY};
+  explicit Child(const std::vector<std::string>& args) : Child(OFFRISK_BINARY, args) {}
+  Child(const std::string& program, const std::vector<std::string>& args) {
+    std::vector<std::string> argv_text{program};
     argv_text.insert(argv_text.end(), args.begin(), args.end());
     std::vector<char*> argv;
     for (std::string& a : argv_text) argv.push_back(a.data());
@@ -215,6 +216,26 @@ TEST_SUITE("tools/campaign") {
     // the campaign is not trivial: its Outcomes differ in status
     CHECK(count(one.path, "SELECT count(DISTINCT status) FROM outcome") > 1);
   }
+
+#ifdef OFFRISK_MPIRUN
+  TEST_CASE("two MPI ranks store the outcomes and traces of a one-thread run, bit for bit") {
+    // as CI runs it (issue 5): rank 0 writes, rank 1 computes blocks of 5 with 2 threads
+    const TempFile one("one_thread"), mpi("mpi_ranks");
+    const Run r1 = run_offrisk({"run", kSmall, "--db", one.path, "--threads", "1", "--json"});
+    setenv("ASAN_OPTIONS", "detect_leaks=0", 1);  // OpenMPI keeps its allocations to exit
+    const Run rm = Child(OFFRISK_MPIRUN, {"--allow-run-as-root", "--oversubscribe", "--bind-to", "none", "-np", "2",
+                                         OFFRISK_BINARY, "run", kSmall, "--db", mpi.path, "--threads", "2", "--batch", "5",
+                                         "--json"}).wait();
+    REQUIRE(r1.status == 0);
+    INFO(rm.err);
+    REQUIRE(rm.status == 0);
+    CHECK(contains(rm.out, "\"ranks\": 2"));
+    check_complete(mpi.path);
+    const std::vector<std::string> a = results(one.path), b = results(mpi.path);
+    CHECK(a.size() > static_cast<std::size_t>(kCases));
+    CHECK(a == b);
+  }
+#endif
 
   TEST_CASE("a run killed with kill -9 part way and run again stores the outcomes of an uninterrupted run, each key once") {
     const std::vector<std::string> reference = uninterrupted_results();
