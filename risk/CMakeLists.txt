@@ -1,6 +1,7 @@
 # offrisk_risk: the campaign layer, computation only (style.md §3.1): the run matrix and
-# case keys, the TBB scheduler; the probability maths next (issues 5-7).
-add_library(offrisk_risk matrix.cpp scheduler.cpp)
+# case keys, the TBB scheduler, the risk query over tables in memory and its what-if
+# overrides (issues 5-7).
+add_library(offrisk_risk matrix.cpp query.cpp scheduler.cpp what_if.cpp)
 add_library(offrisk::risk ALIAS offrisk_risk)
 target_include_directories(offrisk_risk PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(offrisk_risk PUBLIC offrisk::engine offrisk::scenarios PRIVATE TBB::tbb fmt::fmt offrisk::warnings)

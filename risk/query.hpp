@@ -22,12 +22,24 @@
 // Annual frequency = P × approaches per year. Contributions (dominance): the part of P
 // from each failure type (the reference term is its own entry, "none"), from each failure
 // position, and from each sector of each climate component; fractions of P (0 when P = 0).
+// Every breakdown lists all its entries (also those that contribute 0) and sums to P: the
+// failure types in RiskTable order, then "none"; the positions of each failure type in
+// that order ("engine@1000m"), then "none"; the sectors of each component by sector index
+// ("wind from 305deg", "waves from 305deg", "current to 125deg": the direction of the
+// first cell of RiskTable::cells in that sector, in [0, 360) deg, 6 significant digits). A failure Case without a position
+// (position -1) weighs p_e · p_f: the failure type then has no positions.
 //
 // Collision-velocity histograms (the source paper's Figure 13): the weight of the counted
 // Cases binned by impact speed, normal component and total, bins of 0.1 m/s from 0 to
-// 3 m/s; a speed ≥ 3 m/s goes into the last bin. A counted near miss enters with the speed
-// of its first entry into the domain. Impact-energy exceedance: P(E ≥ e) at every distinct
-// stored energy, decreasing.
+// 3 m/s (bin k holds k/10 <= v < (k+1)/10, with the edges exactly as reported); a speed
+// ≥ 3 m/s goes into the last bin, a negative one into the first; a NaN speed is not binned
+// (so the bins sum to P when every counted Case has its speeds). A counted near miss
+// enters with the speed of its first entry into the domain. Impact-energy exceedance:
+// P(E ≥ e) at every distinct stored (finite) energy of the counted Cases, energies
+// increasing, probabilities decreasing.
+//
+// Sums run over the Cases in RiskTable order, so a table gives bit-identical numbers on
+// every run. Cost: one pass over the Cases plus a sort of the counted Cases' energies.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -59,7 +71,7 @@ struct RiskFailure {
 struct RiskCase {
   std::int32_t cell = 0;        ///< index into RiskTable::cells
   std::int32_t failure = -1;    ///< index into RiskTable::failures; -1: the reference run
-  std::int32_t position = -1;   ///< index into that failure's positions; -1: the reference run
+  std::int32_t position = -1;   ///< index into that failure's positions; -1: the reference run, or a failure without positions
   bool has_outcome = false;     ///< false: not run yet (unassessed)
   engine::RunStatus status = engine::RunStatus::kTimeout;
   double impact_speed_mps = 0.0, impact_normal_speed_mps = 0.0, impact_energy_J = 0.0;          ///< collisions
@@ -102,18 +114,28 @@ struct ExceedancePoint {
 };
 
 struct RiskResult {
-  double probability_per_approach = 0.0;
-  double frequency_per_year = 0.0;
-  double unassessed_probability = 0.0;
+  double probability_per_approach = 0.0;  ///< P [-]
+  double frequency_per_year = 0.0;        ///< P × approaches per year [1/year]
+  double unassessed_probability = 0.0;    ///< weight of the diverged, timed-out and not-run Cases [-]
   double reference_probability = 0.0;   ///< the no-failure term of P
-  std::int64_t cases = 0, cases_counted = 0, cases_unassessed = 0;
+  double collision_probability = 0.0;   ///< the part of P from collisions (status collision) [-]
+  double near_miss_probability = 0.0;   ///< weight of the near misses, in P only when near_miss_counts [-]
+  double approaches_per_year = 0.0;     ///< as in the table [1/year]
+  bool near_miss_counts = true;         ///< the option the numbers were computed with
+  std::int64_t cases = 0, cases_counted = 0, cases_unassessed = 0;  ///< Cases of leaf cells: all, in P, unassessed
   std::vector<Contribution> by_failure, by_position, by_wind_sector, by_wave_sector, by_current_sector;
   std::vector<Sensitivity> sensitivities;  ///< one per failure type, in RiskTable order
   std::vector<HistogramBin> normal_speed_histogram, total_speed_histogram;  ///< 30 bins each
   std::vector<ExceedancePoint> energy_exceedance;
 };
 
+/// The histogram bins: 30 of 0.1 m/s over [0, 3) m/s (the last one also takes faster).
+constexpr int kHistogramBins = 30;
+constexpr double kHistogramBinWidth_mps = 0.1;
+
 /// The risk numbers of t. Pure; allocation proportional to the table's size.
+/// Preconditions (checked, abort on violation: the table's builder has a bug): every
+/// RiskCase's cell, failure and position index is in range.
 RiskResult evaluate(const RiskTable& t, const QueryOptions& o = {});
 
 }  // namespace offrisk::risk

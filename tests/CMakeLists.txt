@@ -38,8 +38,11 @@ offrisk_test(offrisk_scenarios_tests
 
 offrisk_test(offrisk_risk_tests
   risk_matrix_test.cpp
-  risk_scheduler_test.cpp)
-target_link_libraries(offrisk_risk_tests PRIVATE offrisk::risk TBB::tbb)
+  risk_query_test.cpp
+  risk_scheduler_test.cpp
+  risk_what_if_test.cpp)
+# offrisk::db for tests/paper_store.hpp, which also writes its example as a store
+target_link_libraries(offrisk_risk_tests PRIVATE offrisk::risk offrisk::db TBB::tbb)
 
 offrisk_test(offrisk_cli_tests
   tools_cli_test.cpp)
