@@ -28,11 +28,13 @@ std::string pragma_value(Database& db, std::string_view pragma) {
 
 // --- Database ---------------------------------------------------------------------------
 
-Database::Database(const std::string& path, int busy_timeout_ms) : path_(path) {
-  const int rc = sqlite3_open_v2(path.c_str(), &db_,
-                                 SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX |
-                                     SQLITE_OPEN_EXRESCODE,
-                                 nullptr);
+Database::Database(const std::string& path, int busy_timeout_ms)
+    : Database(path, OpenMode::kReadWriteCreate, busy_timeout_ms) {}
+
+Database::Database(const std::string& path, OpenMode mode, int busy_timeout_ms) : path_(path) {
+  const bool read_only = mode == OpenMode::kReadOnly;
+  const int access = read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+  const int rc = sqlite3_open_v2(path.c_str(), &db_, access | SQLITE_OPEN_NOMUTEX | SQLITE_OPEN_EXRESCODE, nullptr);
   if (rc != SQLITE_OK) {
     // sqlite3_open_v2 hands back a handle even on failure (except out of memory)
     const std::string text = error_text(db_, path);
@@ -47,11 +49,13 @@ Database::Database(const std::string& path, int busy_timeout_ms) : path_(path) {
     exec("PRAGMA foreign_keys = ON");
     if (pragma_value(*this, "PRAGMA foreign_keys") != "1")
       throw DbError(fmt::format("foreign keys could not be enabled -- in: {}", path));
+    // a reader keeps the file's journal mode: changing it would write
+    if (read_only) return;
     // journal_mode answers with the mode in force: anything but "wal" (":memory:" gives
     // "memory") means readers would block the writer
-    const std::string mode = pragma_value(*this, "PRAGMA journal_mode = WAL");
-    if (mode != "wal")
-      throw DbError(fmt::format("journal_mode is '{}', expected 'wal' -- in: {}", mode, path));
+    const std::string journal = pragma_value(*this, "PRAGMA journal_mode = WAL");
+    if (journal != "wal")
+      throw DbError(fmt::format("journal_mode is '{}', expected 'wal' -- in: {}", journal, path));
     exec("PRAGMA synchronous = NORMAL");
   } catch (...) {
     sqlite3_close_v2(db_);
@@ -166,6 +170,12 @@ std::string Statement::column_text(int column) const {
   return std::string(reinterpret_cast<const char*>(text), static_cast<std::size_t>(bytes));
 }
 
+std::string_view Statement::column_text_view(int column) const noexcept {
+  const unsigned char* text = sqlite3_column_text(stmt_, column);
+  if (text == nullptr) return {};
+  return {reinterpret_cast<const char*>(text), static_cast<std::size_t>(sqlite3_column_bytes(stmt_, column))};
+}
+
 bool Statement::column_is_null(int column) const noexcept {
   return sqlite3_column_type(stmt_, column) == SQLITE_NULL;
 }
@@ -173,6 +183,23 @@ bool Statement::column_is_null(int column) const noexcept {
 std::optional<double> Statement::column_optional_double(int column) const noexcept {
   if (column_is_null(column)) return std::nullopt;
   return column_double(column);
+}
+
+Statement::ColumnType Statement::column_type(int column) const noexcept {
+  switch (sqlite3_column_type(stmt_, column)) {
+    case SQLITE_INTEGER: return ColumnType::kInteger;
+    case SQLITE_FLOAT: return ColumnType::kReal;
+    case SQLITE_TEXT: return ColumnType::kText;
+    case SQLITE_BLOB: return ColumnType::kBlob;
+    default: return ColumnType::kNull;
+  }
+}
+
+int Statement::column_count() const noexcept { return sqlite3_column_count(stmt_); }
+
+std::string Statement::column_name(int column) const {
+  const char* name = sqlite3_column_name(stmt_, column);
+  return name != nullptr ? name : "";
 }
 
 // --- Transaction ------------------------------------------------------------------------

@@ -34,6 +34,12 @@ class DbError : public std::runtime_error {
   explicit DbError(const std::string& what) : std::runtime_error(what) {}
 };
 
+/// How a connection opens its file.
+enum class OpenMode {
+  kReadWriteCreate,  ///< read-write, the file created if absent, set up for writing (WAL)
+  kReadOnly,         ///< read-only, the file must exist; nothing is written or created
+};
+
 /// One connection to a database file.
 ///
 /// On construction the file is opened read-write (created if absent) and set up:
@@ -54,6 +60,12 @@ class Database {
   /// waits for a lock held by another connection before failing with "database is
   /// locked" [ms], >= 0.
   explicit Database(const std::string& path, int busy_timeout_ms = 5000);
+  /// Opens the file in the given mode. kReadWriteCreate is the constructor above. kReadOnly
+  /// opens an existing file without creating it (SQLITE_OPEN_READONLY: a missing file is
+  /// a DbError "unable to open database file") and sets only foreign_keys and the busy
+  /// timeout: the journal mode is the file's own (a store is in WAL, so reading never
+  /// blocks a writer). A file that is not SQLite throws DbError "file is not a database".
+  Database(const std::string& path, OpenMode mode, int busy_timeout_ms = 5000);
   /// Closes the connection (sqlite3_close_v2). Never throws.
   ~Database();
   Database(const Database&) = delete;
@@ -122,9 +134,19 @@ class Statement {
   std::int64_t column_int64(int column) const noexcept;
   /// A copy of the column's text.
   std::string column_text(int column) const;
+  /// The column's text without a copy: valid until the next step(), reset() or column
+  /// read of this column as another type. Empty for NULL.
+  std::string_view column_text_view(int column) const noexcept;
   bool column_is_null(int column) const noexcept;
   /// nullopt for NULL, else the value.
   std::optional<double> column_optional_double(int column) const noexcept;
+
+  /// The storage class of a column of the current row (sqlite3_column_type).
+  enum class ColumnType { kInteger, kReal, kText, kBlob, kNull };
+  ColumnType column_type(int column) const noexcept;
+  /// Columns of the result (valid once prepared) and their names as SQLite reports them.
+  int column_count() const noexcept;
+  std::string column_name(int column) const;
 
   const std::string& sql() const noexcept { return sql_; }
 

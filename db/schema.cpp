@@ -18,6 +18,8 @@
 // - Booleans are INTEGER 0 or 1 (CHECKed).
 #include "db/schema.hpp"
 
+#include <sys/stat.h>
+
 #include <fmt/format.h>
 
 #include "engine/autopilot.hpp"
@@ -239,6 +241,40 @@ int migrate(Database& db) {
     ++applied;
   }
   return applied;
+}
+
+void check_store(Database& db) {
+  int version = 0;
+  bool has_campaign = false;
+  try {
+    version = user_version(db);  // the first read of the file: "file is not a database" here
+    Statement st(db, "SELECT 1 FROM sqlite_schema WHERE type = 'table' AND name = 'campaign'");
+    has_campaign = st.step();
+  } catch (const DbError& e) {
+    throw NotAStore(fmt::format("{}: not an offrisk store ({})", db.path(), e.what()));
+  }
+  if (version == 0 || !has_campaign)
+    throw NotAStore(fmt::format("{}: not an offrisk store (no offrisk schema: user_version {}, {})", db.path(),
+                                version, has_campaign ? "a campaign table" : "no campaign table"));
+  if (version != schema_version())
+    throw NotAStore(fmt::format("{}: the store is at schema version {}, this program reads version {}{}", db.path(),
+                                version, schema_version(),
+                                version < schema_version() ? " (open it read-write once to migrate it)" : ""));
+}
+
+std::unique_ptr<Database> open_store_read_only(const std::string& path) {
+  // checked first: SQLite's "unable to open database file" does not say which
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0) throw NotAStore(fmt::format("{}: no such file", path));
+  if (!S_ISREG(info.st_mode)) throw NotAStore(fmt::format("{}: not a regular file", path));
+  std::unique_ptr<Database> db;
+  try {
+    db = std::make_unique<Database>(path, OpenMode::kReadOnly);
+  } catch (const DbError& e) {
+    throw NotAStore(fmt::format("{}: cannot open the store ({})", path, e.what()));
+  }
+  check_store(*db);
+  return db;
 }
 
 }  // namespace offrisk::db

@@ -6,6 +6,8 @@
 // header; 0 in a new file). A released migration is never edited: a change of the schema
 // is a new migration at the end of the list. db/README.md documents the tables for users.
 #pragma once
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "db/database.hpp"
@@ -37,5 +39,23 @@ int user_version(Database& db);
 /// Throws DbError when a migration fails (message: SQLite's, the migration's version and
 /// summary) or when the file is newer than this program (user_version > schema_version()).
 int migrate(Database& db);
+
+/// A file that is not a store this program can read: missing, not an SQLite file, without
+/// the offrisk schema, or at another schema version. what() is one line starting with the
+/// path, e.g. "runs.db: not an offrisk store (no schema: PRAGMA user_version is 0)".
+class NotAStore : public DbError {
+ public:
+  using DbError::DbError;
+};
+
+/// Checks that db is an offrisk store at schema_version(): user_version equals it and the
+/// table `campaign` exists. Reads only. Throws NotAStore otherwise (also when the file is
+/// not SQLite at all).
+void check_store(Database& db);
+
+/// Opens an existing store read-only (OpenMode::kReadOnly: nothing is created or written,
+/// a running campaign may go on writing) and check_store()s it. Throws NotAStore when the
+/// file does not exist or cannot be opened as a store.
+std::unique_ptr<Database> open_store_read_only(const std::string& path);
 
 }  // namespace offrisk::db

@@ -1,0 +1,232 @@
+// The risk-table reader of risk_reader.hpp.
+#include "db/risk_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <string_view>
+
+#include <sqlite3.h>
+
+#include <fmt/format.h>
+
+namespace offrisk::db {
+
+namespace {
+
+using engine::RunStatus;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double real_or_nan(const Statement& st, int column) {
+  return st.column_is_null(column) ? kNaN : st.column_double(column);
+}
+
+// the status of a name (string_view: no copy per row); the list is short and a row's
+// status is found in a few comparisons
+RunStatus status_from_name(std::string_view name) {
+  for (RunStatus st : {RunStatus::kAbortedClear, RunStatus::kConnected, RunStatus::kTimeout, RunStatus::kNearMiss,
+                       RunStatus::kCollision, RunStatus::kDiverged})
+    if (name == engine::status_name(st)) return st;
+  throw DbError(fmt::format("unknown status '{}' -- in: outcome.status", name));
+}
+
+void read_cells(Database& db, std::int64_t campaign_id, risk::RiskTable& t) {
+  Statement st(db,
+               "SELECT cell_id, parent_cell_id, wind_sector, wave_sector, current_sector, wind_from_deg, "
+               "waves_from_deg, current_towards_deg, probability FROM environment_cell WHERE campaign_id = ?1 "
+               "ORDER BY cell_id");
+  st.bind(1, campaign_id);
+  std::vector<std::int64_t> parents;
+  while (st.step()) {
+    risk::RiskCell c;
+    c.cell_id = st.column_int64(0);
+    if (!st.column_is_null(1)) parents.push_back(st.column_int64(1));
+    c.wind_sector = static_cast<int>(st.column_int64(2));
+    c.wave_sector = static_cast<int>(st.column_int64(3));
+    c.current_sector = static_cast<int>(st.column_int64(4));
+    c.wind_from_deg = st.column_double(5);
+    c.waves_from_deg = st.column_double(6);
+    c.current_towards_deg = st.column_double(7);
+    c.probability = st.column_double(8);
+    t.cells.push_back(c);
+  }
+  // a parent is no leaf; done here, as a NOT EXISTS per cell would scan the table per cell
+  // (parent_cell_id has no index)
+  for (const std::int64_t p : parents) {
+    const auto it = std::lower_bound(t.cells.begin(), t.cells.end(), p,
+                                     [](const risk::RiskCell& c, std::int64_t id) { return c.cell_id < id; });
+    if (it != t.cells.end() && it->cell_id == p) it->leaf = false;
+  }
+}
+
+void read_failures(Database& db, std::int64_t campaign_id, risk::RiskTable& t) {
+  Statement types(db,
+                  "SELECT name, probability_per_approach FROM failure_type WHERE campaign_id = ?1 ORDER BY rowid");
+  types.bind(1, campaign_id);
+  while (types.step()) {
+    const std::string name = types.column_text(0);
+    const auto type = engine::failure_from_name(name);
+    if (!type || *type == engine::FailureType::kNone)
+      throw DbError(fmt::format("unknown failure type '{}' (known: {}) -- in: failure_type.name", name,
+                                engine::failure_names()));
+    risk::RiskFailure f;
+    f.type = *type;
+    f.probability = types.column_double(1);
+    t.failures.push_back(f);
+  }
+
+  Statement positions(db,
+                      "SELECT failure, position_index, at_distance_m, probability FROM failure_position "
+                      "WHERE campaign_id = ?1 ORDER BY failure, position_index");
+  positions.bind(1, campaign_id);
+  while (positions.step()) {
+    const std::string name = positions.column_text(0);
+    auto f = std::find_if(t.failures.begin(), t.failures.end(),
+                          [&](const risk::RiskFailure& x) { return name == engine::failure_name(x.type); });
+    if (f == t.failures.end())  // the foreign key forbids it; a file edited without it may not
+      throw DbError(fmt::format("failure_position of failure '{}' that failure_type lacks -- in: {}", name,
+                                positions.sql()));
+    const auto k = static_cast<std::size_t>(positions.column_int64(1));
+    if (f->at_distance_m.size() <= k) {
+      f->at_distance_m.resize(k + 1, kNaN);
+      f->position_probability.resize(k + 1, 0.0);
+    }
+    f->at_distance_m[k] = positions.column_double(2);
+    f->position_probability[k] = positions.column_double(3);
+  }
+}
+
+// the index of a cell_id in t.cells (sorted by cell_id); last is a hint, as Cases come
+// cell by cell
+std::int32_t cell_index(const risk::RiskTable& t, std::int64_t cell_id, std::int32_t& last) {
+  const auto hint = static_cast<std::size_t>(last);
+  if (hint < t.cells.size() && t.cells[hint].cell_id == cell_id) return last;
+  const auto it = std::lower_bound(t.cells.begin(), t.cells.end(), cell_id,
+                                   [](const risk::RiskCell& c, std::int64_t id) { return c.cell_id < id; });
+  if (it == t.cells.end() || it->cell_id != cell_id)
+    throw DbError(fmt::format("run_case refers to cell {} that is not a cell of its campaign -- in: run_case.cell_id",
+                              cell_id));
+  last = static_cast<std::int32_t>(it - t.cells.begin());
+  return last;
+}
+
+void read_cases(Database& db, std::int64_t campaign_id, risk::RiskTable& t) {
+  {
+    Statement count(db, "SELECT count(*) FROM run_case WHERE campaign_id = ?1");
+    count.bind(1, campaign_id);
+    count.step();
+    t.cases.reserve(static_cast<std::size_t>(count.column_int64(0)));
+  }
+  // NOT INDEXED: a scan of run_case in rowid order needs no sort (a file normally holds one
+  // campaign, so the index on campaign_id would select nearly every row anyway)
+  Statement st(db,
+               "SELECT c.cell_id, c.failure, c.position_index, o.status, o.impact_speed_mps, "
+               "o.impact_normal_speed_mps, o.impact_energy_J, o.near_miss_speed_mps, o.near_miss_normal_speed_mps, "
+               "o.near_miss_energy_J FROM run_case AS c NOT INDEXED LEFT JOIN outcome AS o ON o.case_key = c.case_key "
+               "WHERE c.campaign_id = ?1 ORDER BY c.rowid");
+  st.bind(1, campaign_id);
+  std::int32_t last_cell = 0;
+  std::string last_failure = "none";
+  std::int32_t last_failure_index = -1;
+  while (st.step()) {
+    risk::RiskCase c;
+    c.cell = cell_index(t, st.column_int64(0), last_cell);
+
+    // the failure by name, the previous row's answer reused (rows come failure by failure)
+    const std::string_view failure = st.column_text_view(1);
+    if (failure != last_failure) {
+      last_failure_index = -1;
+      if (failure != "none") {
+        const auto f = std::find_if(t.failures.begin(), t.failures.end(),
+                                    [&](const risk::RiskFailure& x) { return failure == engine::failure_name(x.type); });
+        if (f == t.failures.end())
+          throw DbError(fmt::format("run_case of failure '{}' that failure_type lacks -- in: run_case.failure", failure));
+        last_failure_index = static_cast<std::int32_t>(f - t.failures.begin());
+      }
+      last_failure = failure;
+    }
+    c.failure = last_failure_index;
+    if (c.failure >= 0 && !st.column_is_null(2)) {
+      const std::int64_t k = st.column_int64(2);
+      const auto& f = t.failures[static_cast<std::size_t>(c.failure)];
+      if (k < 0 || static_cast<std::size_t>(k) >= f.position_probability.size())
+        throw DbError(fmt::format("run_case of failure '{}' at position {} that failure_position lacks -- in: "
+                                  "run_case.position_index",
+                                  failure, k));
+      c.position = static_cast<std::int32_t>(k);
+    }
+
+    // the outcome; the contact columns only where there is a contact (few rows)
+    const std::string_view status = st.column_text_view(3);
+    c.has_outcome = !status.empty();
+    if (c.has_outcome) {
+      c.status = status_from_name(status);
+      if (c.status == RunStatus::kCollision || c.status == RunStatus::kNearMiss) {
+        c.impact_speed_mps = real_or_nan(st, 4);
+        c.impact_normal_speed_mps = real_or_nan(st, 5);
+        c.impact_energy_J = real_or_nan(st, 6);
+        c.near_miss_speed_mps = real_or_nan(st, 7);
+        c.near_miss_normal_speed_mps = real_or_nan(st, 8);
+        c.near_miss_energy_J = real_or_nan(st, 9);
+      } else {
+        c.impact_speed_mps = c.impact_normal_speed_mps = c.impact_energy_J = kNaN;
+        c.near_miss_speed_mps = c.near_miss_normal_speed_mps = c.near_miss_energy_J = kNaN;
+      }
+    }
+    t.cases.push_back(c);
+  }
+}
+
+// One read transaction over the whole read, so that a campaign being written meanwhile is
+// read as of one commit (WAL). Inside a caller's transaction, that one serves.
+class ReadSnapshot {
+ public:
+  explicit ReadSnapshot(Database& db) : db_(db), own_(sqlite3_get_autocommit(db.handle()) != 0) {
+    if (own_) db_.exec("BEGIN");
+  }
+  // ending a read transaction cannot lose anything: errors are ignored (never throw here)
+  ~ReadSnapshot() {
+    if (own_) sqlite3_exec(db_.handle(), "COMMIT", nullptr, nullptr, nullptr);
+  }
+  ReadSnapshot(const ReadSnapshot&) = delete;
+  ReadSnapshot& operator=(const ReadSnapshot&) = delete;
+
+ private:
+  Database& db_;
+  bool own_;
+};
+
+}  // namespace
+
+std::vector<std::int64_t> campaign_ids(Database& db) {
+  Statement st(db, "SELECT campaign_id FROM campaign ORDER BY campaign_id");
+  std::vector<std::int64_t> ids;
+  while (st.step()) ids.push_back(st.column_int64(0));
+  return ids;
+}
+
+risk::RiskTable read_risk_table(Database& db, std::int64_t campaign_id) {
+  risk::RiskTable t;
+  const ReadSnapshot snapshot(db);
+  {
+    Statement st(db, "SELECT approaches_per_year FROM campaign WHERE campaign_id = ?1");
+    st.bind(1, campaign_id);
+    if (!st.step()) throw DbError(fmt::format("no campaign {} -- in: {}", campaign_id, db.path()));
+    t.approaches_per_year = st.column_double(0);
+  }
+  read_cells(db, campaign_id, t);
+  read_failures(db, campaign_id, t);
+  read_cases(db, campaign_id, t);
+  return t;
+}
+
+risk::RiskTable read_risk_table(Database& db) {
+  const std::vector<std::int64_t> ids = campaign_ids(db);
+  if (ids.size() != 1)
+    throw DbError(fmt::format("the store holds {} campaigns, expected one -- in: {}", ids.size(), db.path()));
+  return read_risk_table(db, ids.front());
+}
+
+}  // namespace offrisk::db
