@@ -45,7 +45,9 @@ offrisk_test(offrisk_risk_tests
 target_link_libraries(offrisk_risk_tests PRIVATE offrisk::risk offrisk::db TBB::tbb)
 
 offrisk_test(offrisk_cli_tests
-  tools_cli_test.cpp)
+  tools_cli_test.cpp
+  tools_query_cli_test.cpp)
+target_link_libraries(offrisk_cli_tests PRIVATE offrisk::db)
 add_dependencies(offrisk_cli_tests offrisk)
 
 # counts every operator new of the process: its own binary, run single-threaded

@@ -37,6 +37,8 @@ int main(int argc, char** argv) {
   tools::register_sim(app);
   tools::register_matrix(app);
   tools::register_run(app);
+  tools::register_query(app);
+  tools::register_export(app);
   try {
     app.parse(argc, argv);  // subcommand callbacks run inside parse()
   } catch (const CLI::Success& e) {

@@ -1,0 +1,38 @@
+// Formatting of the risk numbers (risk/query.hpp) and of what-if sweeps (risk/what_if.hpp):
+// the terminal summary and the JSON of `offrisk query` (cli.md). Pure functions (fmt), no
+// I/O; the HTML report reuses risk_json().
+#pragma once
+#include <string>
+#include <vector>
+
+#include "risk/query.hpp"
+#include "risk/what_if.hpp"
+
+namespace offrisk::reports {
+
+/// One JSON object, keys in this order:
+///   probability_per_approach, frequency_per_year [1/year], approaches_per_year [1/year],
+///   unassessed_probability, reference_probability, collision_probability,
+///   near_miss_probability, near_miss_counts (bool), cases, cases_counted, cases_unassessed,
+///   contributions: {by_failure, by_position, by_wind_sector, by_wave_sector,
+///                   by_current_sector: [{label, probability, fraction}]},
+///   sensitivities: {TYPE: {p, dP_dp, elasticity}} (RiskTable order),
+///   histogram: {bin_width_mps, normal_speed, total_speed: [{lower_mps, upper_mps, probability}]},
+///   energy_exceedance: [{energy_J, probability}] (energies increasing).
+/// Probabilities are per approach and dimensionless; numbers in shortest round-trip form.
+std::string risk_json(const risk::RiskResult& r);
+
+/// The terminal summary: P per approach and per year with the unassessed mass beside it,
+/// the contributions, the sensitivities, both histograms as text bars (up to the last
+/// non-empty bin) and the energy exceedance curve (at most 12 of its points).
+/// Numbers with 6 significant digits.
+std::string risk_text(const risk::RiskResult& r);
+
+/// A sweep as one JSON object: {"sweep": PATH, "points": [{value, probability_per_approach,
+/// frequency_per_year, unassessed_probability}]}.
+std::string sweep_json(const std::string& path, const std::vector<risk::SweepPoint>& points);
+
+/// A sweep as a table with a header naming PATH and the units.
+std::string sweep_text(const std::string& path, const std::vector<risk::SweepPoint>& points);
+
+}  // namespace offrisk::reports
