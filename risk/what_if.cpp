@@ -122,9 +122,9 @@ std::map<int, double> resolve_group(const std::string& group, const std::string&
   const double sum = set_sum + others;
   if (std::abs(sum - 1.0) <= kSumTolerance) return value;
   if (!renormalise)
-    throw OverrideError(fmt::format("{}: the {} probabilities sum to {} (got {}, expected 1; --renormalise "
+    throw OverrideError(fmt::format("{}: the {} probabilities do not sum to 1 (got {}, expected 1; --renormalise "
                                     "scales the ones not set)",
-                                    group, what, sum, sum));
+                                    group, what, sum));
   if (set_sum > 1.0 + kSumTolerance || (others <= 0.0 && set_sum < 1.0 - kSumTolerance))
     throw OverrideError(fmt::format("{}: cannot renormalise: the {} probabilities set sum to {} and the others "
                                     "to {} (expected the ones set <= 1 and the others > 0)",
@@ -221,9 +221,9 @@ void apply_overrides(RiskTable& t, const std::vector<Override>& overrides, const
     double sum = 0.0;
     for (const RiskFailure& f : t.failures) sum += f.probability;
     if (sum > 1.0 + kSumTolerance)
-      throw OverrideError(fmt::format("failure: the failure probabilities sum to {} (got {}, expected <= 1: the "
-                                      "reference run carries 1 - their sum)",
-                                      sum, sum));
+      throw OverrideError(fmt::format("failure: the failure probabilities sum to more than 1 (got {}, expected "
+                                      "<= 1: the reference run carries 1 - their sum)",
+                                      sum));
   }
 
   // positions: p_k|f of each failure touched must still sum to 1

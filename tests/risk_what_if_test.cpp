@@ -73,13 +73,14 @@ TEST_SUITE("risk/what_if") {
     using doctest::Contains;
     RiskTable t = paper_table();
     CHECK_THROWS_WITH_AS(apply_overrides(t, {parse_override("failure.engine.position[0]=0.5")}),
-                         Contains("failure.engine.position: the position probabilities sum to 0.75"), OverrideError);
+                         Contains("failure.engine.position: the position probabilities do not sum to 1 (got 0.75"),
+                         OverrideError);
     t = paper_table();
     CHECK_THROWS_WITH_AS(apply_overrides(t, {parse_override("climate.wind[0]=0.5")}),
-                         Contains("climate.wind: the sector probabilities sum to 0.9"), OverrideError);
+                         Contains("climate.wind: the sector probabilities do not sum to 1 (got 0.9"), OverrideError);
     t = paper_table();
     CHECK_THROWS_WITH_AS(apply_overrides(t, {parse_override("failure.engine=0.6"), parse_override("failure.tug=0.6")}),
-                         Contains("sum to 1.2"), OverrideError);
+                         Contains("sum to more than 1 (got 1.2"), OverrideError);
     t = paper_table();
     CHECK_THROWS_WITH_AS(apply_overrides(t, {parse_override("failure.human=0.1")}),
                          Contains("no failure type 'human' (its types: engine, tug)"), OverrideError);
