@@ -50,7 +50,12 @@ Database::Database(const std::string& path, OpenMode mode, int busy_timeout_ms) 
     if (pragma_value(*this, "PRAGMA foreign_keys") != "1")
       throw DbError(fmt::format("foreign keys could not be enabled -- in: {}", path));
     // a reader keeps the file's journal mode: changing it would write
-    if (read_only) return;
+    if (read_only) {
+      // a reader maps the file instead of copying its pages: a whole store read for a
+      // query takes about half the CPU time (measured on a 3240-Case store)
+      exec("PRAGMA mmap_size = 1073741824");
+      return;
+    }
     // journal_mode answers with the mode in force: anything but "wal" (":memory:" gives
     // "memory") means readers would block the writer
     const std::string journal = pragma_value(*this, "PRAGMA journal_mode = WAL");

@@ -62,9 +62,11 @@ class Database {
   explicit Database(const std::string& path, int busy_timeout_ms = 5000);
   /// Opens the file in the given mode. kReadWriteCreate is the constructor above. kReadOnly
   /// opens an existing file without creating it (SQLITE_OPEN_READONLY: a missing file is
-  /// a DbError "unable to open database file") and sets only foreign_keys and the busy
-  /// timeout: the journal mode is the file's own (a store is in WAL, so reading never
-  /// blocks a writer). A file that is not SQLite throws DbError "file is not a database".
+  /// a DbError "unable to open database file") and sets only foreign_keys, the busy
+  /// timeout and PRAGMA mmap_size = 1 GiB (pages read through a memory map, not copied):
+  /// the journal mode is the file's own (a store is in WAL, so reading never blocks a
+  /// writer). A file that is not SQLite throws DbError "file is not a database" here or
+  /// at the first read.
   Database(const std::string& path, OpenMode mode, int busy_timeout_ms = 5000);
   /// Closes the connection (sqlite3_close_v2). Never throws.
   ~Database();

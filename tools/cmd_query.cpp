@@ -6,6 +6,7 @@
 // applied, and the numbers printed as text or one JSON object. Bad input (a missing file,
 // a file that is not a store, a bad --set or --sweep) exits with status 2.
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -35,9 +36,17 @@ struct QueryCommandOptions {
   bool timing = false;
 };
 
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
+// wall and CPU time of this process since a start, for --timing (the CPU time tells the
+// work apart from the waiting on a shared machine)
+struct Stopwatch {
+  std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
+  std::clock_t cpu = std::clock();
+  std::string text() const {
+    const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall).count();
+    const double cpu_ms = 1000.0 * static_cast<double>(std::clock() - cpu) / CLOCKS_PER_SEC;
+    return fmt::format("{:.3f} ms ({:.3f} ms CPU)", wall_ms, cpu_ms);
+  }
+};
 
 void run_query(const QueryCommandOptions& o) {
   // the flags first: a typo must not wait for a large store to be read
@@ -61,13 +70,13 @@ void run_query(const QueryCommandOptions& o) {
     throw UsageError(e.what());
   }
 
-  const auto t_read = std::chrono::steady_clock::now();
+  const Stopwatch read;
   risk::RiskTable table = o.campaign_id ? db::read_risk_table(*store, *o.campaign_id) : db::read_risk_table(*store);
-  const double read_ms = ms_since(t_read);
+  const std::string read_time = read.text();
 
   const risk::QueryOptions q{o.near_miss_counts == "yes"};
   const risk::OverrideOptions what_if{o.renormalise};
-  const auto t_eval = std::chrono::steady_clock::now();
+  const Stopwatch compute;
   std::string out;
   try {
     if (sweep) {
@@ -82,11 +91,13 @@ void run_query(const QueryCommandOptions& o) {
   } catch (const risk::OverrideError& e) {
     throw UsageError(fmt::format("{} {}", sweep ? "--sweep/--set" : "--set", e.what()));
   }
-  const double eval_ms = ms_since(t_eval);
+  const std::string compute_time = compute.text();
   std::fputs(out.c_str(), stdout);
   if (o.timing)
-    std::fprintf(stderr, "offrisk query: %zu cases; read %.3f ms, compute and format %.3f ms\n", table.cases.size(),
-                 read_ms, eval_ms);
+    std::fprintf(stderr, "%s\n",
+                 fmt::format("offrisk query: {} cases; read {}, compute and format {}", table.cases.size(), read_time,
+                             compute_time)
+                     .c_str());
 }
 
 }  // namespace
