@@ -38,12 +38,17 @@ offrisk_test(offrisk_scenarios_tests
 
 offrisk_test(offrisk_risk_tests
   risk_matrix_test.cpp
+  risk_query_test.cpp
   risk_scheduler_test.cpp
+  risk_what_if_test.cpp
   risk_wire_test.cpp)
-target_link_libraries(offrisk_risk_tests PRIVATE offrisk::risk TBB::tbb)
+# offrisk::db for tests/paper_store.hpp, which also writes its example as a store
+target_link_libraries(offrisk_risk_tests PRIVATE offrisk::risk offrisk::db TBB::tbb)
 
 offrisk_test(offrisk_cli_tests
-  tools_cli_test.cpp)
+  tools_cli_test.cpp
+  tools_query_cli_test.cpp)
+target_link_libraries(offrisk_cli_tests PRIVATE offrisk::db)
 add_dependencies(offrisk_cli_tests offrisk)
 
 # `offrisk run` on the small campaign of tests/data: runs the binary, reads its stores
@@ -60,6 +65,7 @@ offrisk_test(offrisk_allocation_tests engine_no_allocation_test.cpp)
 
 # the SQLite store: temporary files under /tmp, removed at the end of each test
 offrisk_test(offrisk_db_tests
+  db_risk_reader_test.cpp
   db_store_test.cpp
   db_database_test.cpp
   db_schema_test.cpp)
