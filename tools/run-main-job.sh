@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job: install, build (release), run the standard trials of the bundled offtake
-# tanker (KVLCC2) and the bundled single approach runs. Issue 5 switches this to the
-# default risk campaign.
+# tanker (KVLCC2) and the bundled single approach runs, then the default risk campaign
+# into build/default-campaign.db (resumed if it is there) and its risk numbers.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup-debian.sh
@@ -23,3 +23,5 @@ done
 echo "== the default campaign (216 environments x 7 failures x 2 positions): build/default-campaign.db"
 "$offrisk" matrix scenarios/campaigns/default.toml
 "$offrisk" run scenarios/campaigns/default.toml --db build/default-campaign.db
+echo "== the risk numbers of the default campaign, from the store alone"
+"$offrisk" query build/default-campaign.db
