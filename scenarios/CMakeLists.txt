@@ -8,6 +8,7 @@ add_library(offrisk_scenarios
   file_kind.cpp
   hawser_file.cpp
   scenario_file.cpp
+  stored_inputs.cpp
   toml_reader.cpp
   tug_file.cpp
   vessel_file.cpp

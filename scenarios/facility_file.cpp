@@ -120,82 +120,85 @@ std::optional<eng::Polygon> read_outline(Section& s) {
   return p;
 }
 
+/// Reads the top level of a facility file into f (every problem goes to root's Document).
+void read_facility_root(Section& root, eng::Facility& f) {
+  root.string("name", true);
+  root.string("description", false);
+  const auto type = root.choice("type", {"spread_moored", "turret_moored", "calm_buoy"});
+  if (type)
+    f.type = *type == "spread_moored" ? eng::FacilityType::kSpreadMoored
+             : *type == "turret_moored" ? eng::FacilityType::kTurretMoored
+                                        : eng::FacilityType::kCalmBuoy;
+
+  // where it lies and points
+  f.position_n.x() = root.optional_number("position_north_m").value_or(0.0);
+  f.position_n.y() = root.optional_number("position_east_m").value_or(0.0);
+  // [0, 360) deg to (-pi, pi] rad, the engine's range for a heading
+  const double heading = root.number("heading_deg", Range{0.0, 360.0, true, false}).value_or(0.0);
+  f.heading = (heading > 180.0 ? heading - 360.0 : heading) * eng::kDeg;
+
+  // the outline: a polygon, or a circle for a CALM buoy
+  std::optional<eng::Polygon> outline;
+  if (!type) {
+    for (const char* k : {"outline_x_m", "outline_y_m", "radius_m", "weathervane_time_s"})
+      root.find(k);  // known keys: their checks depend on the type, which is bad
+  } else if (f.type == eng::FacilityType::kCalmBuoy) {
+    for (const char* k : {"outline_x_m", "outline_y_m"})
+      root.forbid(k, "type is \"calm_buoy\": the outline is the circle of radius_m");
+    if (const auto r = root.number("radius_m", kPositive))
+      outline = eng::circle_outline(*r, kCalmBuoySides);
+  } else {
+    root.forbid("radius_m", "only a calm_buoy is given by its radius");
+    outline = read_outline(root);
+  }
+  if (outline) f.outline_f = *outline;
+
+  const auto hawser = read_point(root, "hawser_point");
+  const auto connection = read_point(root, "connection_point");
+  f.domain_margin = root.optional_number("domain_margin_m", kPositive).value_or(kDefaultDomainMarginM);
+  if (const auto k = root.optional_integer("domain_arc_segments", 1))
+    f.domain_arc_segments = static_cast<int>(*k);
+
+  if (type && f.type == eng::FacilityType::kTurretMoored) {
+    f.weathervane_time = root.optional_number("weathervane_time_s", kNonNegative)
+                             .value_or(eng::Facility{}.weathervane_time);
+  } else if (type) {
+    root.forbid("weathervane_time_s", "only a turret_moored FPSO weathervanes");
+  }
+  if (!outline) return;
+
+  // the points against the outline and the domain
+  if (hawser) {
+    f.hawser_point_f = *hawser;
+    const double d = eng::signed_distance(f.outline_f, *hawser);
+    if (d > kHawserPointReach)
+      root.problem_at("hawser_point_x_m",
+                      fmt::format("off the facility (got {}, {} m outside the outline, expected "
+                                  "on it or within {} m of it)", point_text(*hawser), d,
+                                  kHawserPointReach));
+  }
+  if (connection) {
+    f.connection_point_f = *connection;
+    const double d = eng::signed_distance(f.outline_f, *connection);
+    if (d <= 0.0) {
+      root.problem_at("connection_point_x_m",
+                      fmt::format("inside the facility (got {}, expected a point outside the "
+                                  "outline)", point_text(*connection)));
+    } else if (root.doc().problems().empty()) {
+      eng::finalize_facility(f);
+      if (eng::contains(f.domain_f, *connection))
+        root.problem_at("connection_point_x_m",
+                        fmt::format("inside the domain (got {}, {} m from the outline, expected "
+                                    "a point outside the domain, more than about domain_margin_m = {} m "
+                                    "from the outline: every connection would be a near miss)",
+                                    point_text(*connection), d, f.domain_margin));
+    }
+  }
+}
+
 /// Reads the facility file into f; returns every problem found (empty: f is finalized).
 std::vector<Problem> read_facility(const fs::path& path, eng::Facility& f) {
-  std::vector<Problem> problems = read_file(path, [&](Section& root) {
-    root.string("name", true);
-    root.string("description", false);
-    const auto type = root.choice("type", {"spread_moored", "turret_moored", "calm_buoy"});
-    if (type)
-      f.type = *type == "spread_moored" ? eng::FacilityType::kSpreadMoored
-               : *type == "turret_moored" ? eng::FacilityType::kTurretMoored
-                                          : eng::FacilityType::kCalmBuoy;
-
-    // where it lies and points
-    f.position_n.x() = root.optional_number("position_north_m").value_or(0.0);
-    f.position_n.y() = root.optional_number("position_east_m").value_or(0.0);
-    // [0, 360) deg to (-pi, pi] rad, the engine's range for a heading
-    const double heading = root.number("heading_deg", Range{0.0, 360.0, true, false}).value_or(0.0);
-    f.heading = (heading > 180.0 ? heading - 360.0 : heading) * eng::kDeg;
-
-    // the outline: a polygon, or a circle for a CALM buoy
-    std::optional<eng::Polygon> outline;
-    if (!type) {
-      for (const char* k : {"outline_x_m", "outline_y_m", "radius_m", "weathervane_time_s"})
-        root.find(k);  // known keys: their checks depend on the type, which is bad
-    } else if (f.type == eng::FacilityType::kCalmBuoy) {
-      for (const char* k : {"outline_x_m", "outline_y_m"})
-        root.forbid(k, "type is \"calm_buoy\": the outline is the circle of radius_m");
-      if (const auto r = root.number("radius_m", kPositive))
-        outline = eng::circle_outline(*r, kCalmBuoySides);
-    } else {
-      root.forbid("radius_m", "only a calm_buoy is given by its radius");
-      outline = read_outline(root);
-    }
-    if (outline) f.outline_f = *outline;
-
-    const auto hawser = read_point(root, "hawser_point");
-    const auto connection = read_point(root, "connection_point");
-    f.domain_margin = root.optional_number("domain_margin_m", kPositive).value_or(kDefaultDomainMarginM);
-    if (const auto k = root.optional_integer("domain_arc_segments", 1))
-      f.domain_arc_segments = static_cast<int>(*k);
-
-    if (type && f.type == eng::FacilityType::kTurretMoored) {
-      f.weathervane_time = root.optional_number("weathervane_time_s", kNonNegative)
-                               .value_or(eng::Facility{}.weathervane_time);
-    } else if (type) {
-      root.forbid("weathervane_time_s", "only a turret_moored FPSO weathervanes");
-    }
-    if (!outline) return;
-
-    // the points against the outline and the domain
-    if (hawser) {
-      f.hawser_point_f = *hawser;
-      const double d = eng::signed_distance(f.outline_f, *hawser);
-      if (d > kHawserPointReach)
-        root.problem_at("hawser_point_x_m",
-                        fmt::format("off the facility (got {}, {} m outside the outline, expected "
-                                    "on it or within {} m of it)", point_text(*hawser), d,
-                                    kHawserPointReach));
-    }
-    if (connection) {
-      f.connection_point_f = *connection;
-      const double d = eng::signed_distance(f.outline_f, *connection);
-      if (d <= 0.0) {
-        root.problem_at("connection_point_x_m",
-                        fmt::format("inside the facility (got {}, expected a point outside the "
-                                    "outline)", point_text(*connection)));
-      } else if (root.doc().problems().empty()) {
-        eng::finalize_facility(f);
-        if (eng::contains(f.domain_f, *connection))
-          root.problem_at("connection_point_x_m",
-                          fmt::format("inside the domain (got {}, {} m from the outline, expected "
-                                      "a point outside the domain, more than about domain_margin_m = {} m "
-                                      "from the outline: every connection would be a near miss)",
-                                      point_text(*connection), d, f.domain_margin));
-      }
-    }
-  });
+  std::vector<Problem> problems = read_file(path, [&](Section& root) { read_facility_root(root, f); });
   if (problems.empty()) eng::finalize_facility(f);
   return problems;
 }
@@ -206,6 +209,14 @@ engine::Facility load_facility(const std::filesystem::path& path) {
   engine::Facility f;
   std::vector<Problem> problems = read_facility(path, f);
   if (!problems.empty()) throw InputError(std::move(problems));
+  return f;
+}
+
+engine::Facility load_facility_text(std::string_view text, const std::filesystem::path& path) {
+  engine::Facility f;
+  std::vector<Problem> problems = read_string(path, text, [&](Section& root) { read_facility_root(root, f); });
+  if (!problems.empty()) throw InputError(std::move(problems));
+  eng::finalize_facility(f);
   return f;
 }
 

@@ -12,6 +12,7 @@
 // polygon is reported with the first pair of edges that cross.
 #pragma once
 #include <filesystem>
+#include <string_view>
 #include <vector>
 
 #include "engine/facility.hpp"
@@ -33,6 +34,11 @@ constexpr double kDefaultDomainMarginM = 58.0;
 /// every problem of the file if there is any; a file that cannot be read is one Problem at
 /// line 0, column 0.
 engine::Facility load_facility(const std::filesystem::path& path);
+
+/// Loads a facility file from its text, as load_facility() does the file at path: for an
+/// input file kept verbatim in a store (`input_file.content`). path names the file in the
+/// problems (`path:line:col: key: ...`, line and column in text). Throws InputError.
+engine::Facility load_facility_text(std::string_view text, const std::filesystem::path& path);
 
 /// Reads and checks the facility file at path exactly as load_facility() does, but
 /// returns the problems instead of throwing (for `offrisk validate`). Empty means the file

@@ -67,15 +67,16 @@ const char* input_kind_name(InputKind k) noexcept {
   return "?";
 }
 
-std::optional<InputKind> input_file_kind(const std::filesystem::path& path, std::vector<Problem>& problems) {
-  const toml_reader::Document doc(path, problems);
-  const std::optional<toml::table> root = toml_reader::parse_file(path, doc);
-  if (!root) return std::nullopt;
+namespace {
+
+// the count over the candidates; a problem when the winner is not a kind of its own
+std::optional<InputKind> classify(const toml::table& root, const toml_reader::Document& doc,
+                                  std::vector<Problem>& problems) {
   std::size_t best = kCandidates;
   int best_score = 0;
   bool tie = false;
   for (std::size_t c = 0; c < kCandidates; ++c) {
-    const int s = score(*root, c);
+    const int s = score(root, c);
     if (s > best_score) {
       best = c;
       best_score = s;
@@ -97,6 +98,23 @@ std::optional<InputKind> input_file_kind(const std::filesystem::path& path, std:
     return std::nullopt;
   }
   return static_cast<InputKind>(best);
+}
+
+}  // namespace
+
+std::optional<InputKind> input_file_kind(const std::filesystem::path& path, std::vector<Problem>& problems) {
+  const toml_reader::Document doc(path, problems);
+  const std::optional<toml::table> root = toml_reader::parse_file(path, doc);
+  if (!root) return std::nullopt;
+  return classify(*root, doc, problems);
+}
+
+std::optional<InputKind> input_text_kind(std::string_view text, const std::filesystem::path& path,
+                                         std::vector<Problem>& problems) {
+  const toml_reader::Document doc(path, problems);
+  const std::optional<toml::table> root = toml_reader::parse_string(text, doc);
+  if (!root) return std::nullopt;
+  return classify(*root, doc, problems);
 }
 
 }  // namespace offrisk::scenarios

@@ -30,6 +30,7 @@
 #pragma once
 #include <filesystem>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include "scenarios/error.hpp"
@@ -50,5 +51,10 @@ const char* input_kind_name(InputKind k) noexcept;
 ///    vessel, tug, hawser, facility, scenario or campaign file)`;
 ///  - an OCIMF coefficient file: at 1:1, that it is checked through its vessel file.
 std::optional<InputKind> input_file_kind(const std::filesystem::path& path, std::vector<Problem>& problems);
+
+/// As input_file_kind(), for the text of the file at path (an input file kept verbatim in
+/// a store); the problems name path.
+std::optional<InputKind> input_text_kind(std::string_view text, const std::filesystem::path& path,
+                                         std::vector<Problem>& problems);
 
 }  // namespace offrisk::scenarios

@@ -421,8 +421,12 @@ std::optional<toml::table> parse_file(const fs::path& path, const Document& doc,
     }
     return std::nullopt;
   }
+  return parse_string(*text, doc);
+}
+
+std::optional<toml::table> parse_string(std::string_view text, const Document& doc) {
   try {
-    return toml::parse(*text, std::string_view(doc.file()));
+    return toml::parse(text, std::string_view(doc.file()));
   } catch (const toml::parse_error& e) {
     doc.add(e.source(), {}, fmt::format("TOML syntax error: {}", e.description()));
     return std::nullopt;

@@ -277,6 +277,11 @@ std::optional<toml::table> parse_file(const std::filesystem::path& path, const D
                                       const Section* referenced_from = nullptr,
                                       std::string_view reference_key = {});
 
+/// Parses TOML text that stands for the file of doc (e.g. an input file kept verbatim in a
+/// store): positions and the display name are those of that file. On a syntax error
+/// records `TOML syntax error: <description>` at the parser's position and returns nullopt.
+std::optional<toml::table> parse_string(std::string_view text, const Document& doc);
+
 /// Groups problems by file (in order of first appearance) and sorts each group by line
 /// and column (stable: problems at one position keep the order they were found in).
 void sort_problems(std::vector<Problem>& problems);
@@ -290,6 +295,21 @@ std::vector<Problem> read_file(const std::filesystem::path& path, Read&& read) {
   std::vector<Problem> problems;
   const Document doc(path, problems);
   const std::optional<toml::table> parsed = parse_file(path, doc);
+  if (!parsed) return problems;
+  Section root(doc, *parsed, "");
+  read(root);
+  root.finish();
+  sort_problems(problems);
+  return problems;
+}
+
+/// As read_file(), for the text of the file at path rather than the file itself (an input
+/// file kept verbatim in a store): problems name path, with their line and column in text.
+template <class Read>
+std::vector<Problem> read_string(const std::filesystem::path& path, std::string_view text, Read&& read) {
+  std::vector<Problem> problems;
+  const Document doc(path, problems);
+  const std::optional<toml::table> parsed = parse_string(text, doc);
   if (!parsed) return problems;
   Section root(doc, *parsed, "");
   read(root);

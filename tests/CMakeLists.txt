@@ -34,6 +34,7 @@ offrisk_test(offrisk_engine_tests
 
 offrisk_test(offrisk_scenarios_tests
   scenarios_run_files_test.cpp
+  scenarios_stored_inputs_test.cpp
   scenarios_vessel_file_test.cpp)
 
 offrisk_test(offrisk_risk_tests
