@@ -2,7 +2,7 @@
 # wrappers of the prepared-statement lifecycle, the batched writer and the readers
 # (campaign.md §4, style.md §3.7). SQLite and fmt stay private: the headers expose
 # neither.
-add_library(offrisk_db database.cpp schema.cpp store.cpp)
+add_library(offrisk_db database.cpp report_reader.cpp schema.cpp store.cpp)
 add_library(offrisk::db ALIAS offrisk_db)
 target_include_directories(offrisk_db PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(offrisk_db PUBLIC offrisk::engine PRIVATE SQLite::SQLite3 fmt::fmt offrisk::warnings)

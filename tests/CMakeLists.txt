@@ -53,5 +53,7 @@ offrisk_test(offrisk_allocation_tests engine_no_allocation_test.cpp)
 offrisk_test(offrisk_db_tests
   db_store_test.cpp
   db_database_test.cpp
-  db_schema_test.cpp)
+  db_report_reader_test.cpp
+  db_schema_test.cpp
+  report_store.cpp)
 target_link_libraries(offrisk_db_tests PRIVATE offrisk::db)

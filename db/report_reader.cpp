@@ -1,0 +1,128 @@
+// The readers of report_reader.hpp.
+#include "db/report_reader.hpp"
+
+#include <limits>
+
+#include <fmt/format.h>
+
+namespace offrisk::db {
+namespace {
+
+// NULL in a quantity that is not optional is how SQLite stored a NaN (db/README.md)
+double real_or_nan(const Statement& st, int column) {
+  return st.column_is_null(column) ? std::numeric_limits<double>::quiet_NaN() : st.column_double(column);
+}
+
+std::optional<engine::Impact> impact_at(const Statement& st, int first) {
+  if (st.column_is_null(first)) return std::nullopt;  // NULL time: it did not happen
+  engine::Impact i;
+  i.time = st.column_double(first);
+  i.point_n = {real_or_nan(st, first + 1), real_or_nan(st, first + 2)};
+  i.speed = real_or_nan(st, first + 3);
+  i.normal_speed = real_or_nan(st, first + 4);
+  i.energy = real_or_nan(st, first + 5);
+  return i;
+}
+
+std::optional<int> optional_int(const Statement& st, int column) {
+  if (st.column_is_null(column)) return std::nullopt;
+  return static_cast<int>(st.column_int64(column));
+}
+
+}  // namespace
+
+std::optional<StoredCampaign> read_campaign(Database& db) {
+  Statement st(db,
+               "SELECT campaign_id, name, engine_version, seed, approaches_per_year, input_hash, created_utc "
+               "FROM campaign ORDER BY campaign_id LIMIT 1");
+  if (!st.step()) return std::nullopt;
+  StoredCampaign c;
+  c.campaign_id = st.column_int64(0);
+  c.row.name = st.column_text(1);
+  c.row.engine_version = st.column_text(2);
+  c.row.seed = st.column_int64(3);
+  c.row.approaches_per_year = st.column_double(4);
+  c.row.input_hash = st.column_text(5);
+  c.row.created_utc = st.column_text(6);
+  return c;
+}
+
+std::vector<InputFileRow> read_input_files(Database& db, std::int64_t campaign_id) {
+  // rowid: the order of insertion (the table has a rowid; its key is (campaign_id, path))
+  Statement st(db, "SELECT path, content_hash, content FROM input_file WHERE campaign_id = ?1 ORDER BY rowid");
+  st.bind(1, campaign_id);
+  std::vector<InputFileRow> rows;
+  while (st.step()) rows.push_back({st.column_text(0), st.column_text(1), st.column_text(2)});
+  return rows;
+}
+
+std::vector<RoundRow> read_rounds(Database& db, std::int64_t campaign_id) {
+  Statement st(db,
+               "SELECT round, cases_added, probability_per_approach, stop_rule FROM round "
+               "WHERE campaign_id = ?1 ORDER BY round");
+  st.bind(1, campaign_id);
+  std::vector<RoundRow> rows;
+  while (st.step()) {
+    RoundRow r;
+    r.round = static_cast<int>(st.column_int64(0));
+    r.cases_added = st.column_int64(1);
+    r.probability_per_approach = st.column_optional_double(2);
+    if (!st.column_is_null(3)) r.stop_rule = st.column_text(3);
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+std::vector<EventCaseRow> read_event_cases(Database& db, std::int64_t campaign_id) {
+  Statement st(db,
+               "SELECT c.case_key, o.status, c.failure, c.position_index, c.at_distance_m, c.round, "
+               "       e.wind_speed_mps, e.wind_from_deg, e.hs_m, e.waves_from_deg, e.current_speed_mps, "
+               "       e.current_towards_deg, e.probability, f.probability_per_approach, p.probability, "
+               "       o.failure_time_s, o.end_time_s, "
+               "       o.impact_time_s, o.impact_x_m, o.impact_y_m, o.impact_speed_mps, "
+               "       o.impact_normal_speed_mps, o.impact_energy_J, "
+               "       o.near_miss_time_s, o.near_miss_x_m, o.near_miss_y_m, o.near_miss_speed_mps, "
+               "       o.near_miss_normal_speed_mps, o.near_miss_energy_J "
+               "FROM outcome o JOIN run_case c USING (case_key) "
+               "JOIN environment_cell e ON e.cell_id = c.cell_id "
+               "LEFT JOIN failure_type f ON f.campaign_id = c.campaign_id AND f.name = c.failure "
+               "LEFT JOIN failure_position p ON p.campaign_id = c.campaign_id AND p.failure = c.failure "
+               "                            AND p.position_index = c.position_index "
+               "WHERE c.campaign_id = ?1 AND o.status IN ('collision', 'near_miss') "
+               "  AND NOT EXISTS (SELECT 1 FROM environment_cell k WHERE k.parent_cell_id = e.cell_id) "
+               "ORDER BY c.case_key");
+  st.bind(1, campaign_id);
+  std::vector<EventCaseRow> rows;
+  while (st.step()) {
+    EventCaseRow r;
+    r.case_key = st.column_text(0);
+    const std::string status = st.column_text(1);
+    r.status = status == "collision" ? engine::RunStatus::kCollision : engine::RunStatus::kNearMiss;
+    const std::string failure = st.column_text(2);
+    const auto type = engine::failure_from_name(failure);
+    if (!type)
+      throw DbError(fmt::format("unknown failure '{}' (known: none, {}) -- in: run_case.failure", failure,
+                                engine::failure_names()));
+    r.failure = *type;
+    r.position_index = optional_int(st, 3);
+    r.at_distance_m = st.column_optional_double(4);
+    r.round = static_cast<int>(st.column_int64(5));
+    r.wind_speed_mps = st.column_double(6);
+    r.wind_from_deg = st.column_double(7);
+    r.hs_m = st.column_double(8);
+    r.waves_from_deg = st.column_double(9);
+    r.current_speed_mps = st.column_double(10);
+    r.current_towards_deg = st.column_double(11);
+    r.cell_probability = st.column_double(12);
+    if (r.failure != engine::FailureType::kNone) r.failure_probability = st.column_optional_double(13);
+    r.position_probability = st.column_optional_double(14);
+    r.failure_time_s = st.column_optional_double(15);
+    r.end_time_s = real_or_nan(st, 16);
+    r.collision = impact_at(st, 17);
+    r.near_miss = impact_at(st, 23);
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+}  // namespace offrisk::db

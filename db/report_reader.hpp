@@ -1,0 +1,63 @@
+// Readers for `offrisk report` (campaign.md §7): the campaign row, its input files
+// verbatim, the refinement rounds, and the Cases that ended in a collision or a near miss,
+// each with the probabilities of its cell, failure and position. Plain structs out; the
+// SQL stays here. The risk numbers themselves come from the risk reader and risk::evaluate.
+//
+// Precondition of every function: the Database has been migrated (schema.hpp). Each throws
+// DbError on any SQLite failure and on a status or failure name this program does not
+// know. Thread safety: that of the Database.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "db/database.hpp"
+#include "db/store.hpp"
+#include "engine/approach.hpp"
+#include "engine/failure.hpp"
+
+namespace offrisk::db {
+
+/// The campaign of a store with its id.
+struct StoredCampaign {
+  std::int64_t campaign_id = 0;
+  CampaignRow row;
+};
+
+/// The store's campaign (the first, when a file holds several), or nullopt for a store
+/// with none (an empty file).
+std::optional<StoredCampaign> read_campaign(Database& db);
+
+/// The campaign's input files, in the order they were stored (the campaign file first).
+std::vector<InputFileRow> read_input_files(Database& db, std::int64_t campaign_id);
+
+/// The campaign's refinement rounds, by round.
+std::vector<RoundRow> read_rounds(Database& db, std::int64_t campaign_id);
+
+/// A Case whose run ended in a collision or a near miss, with what is needed to label it,
+/// weigh it and draw it. Directions in degrees as stored in environment_cell.
+struct EventCaseRow {
+  std::string case_key;
+  engine::RunStatus status = engine::RunStatus::kCollision;  ///< kCollision or kNearMiss
+  engine::FailureType failure = engine::FailureType::kNone;  ///< kNone: the reference run
+  std::optional<int> position_index;                         ///< nullopt: the reference run
+  std::optional<double> at_distance_m;                       ///< the failure position [m]
+  int round = 1;                                             ///< the round that added the Case
+  double wind_speed_mps = 0.0, wind_from_deg = 0.0;          ///< [m/s], coming FROM [deg]
+  double hs_m = 0.0, waves_from_deg = 0.0;                   ///< [m], coming FROM [deg]
+  double current_speed_mps = 0.0, current_towards_deg = 0.0; ///< [m/s], GOING TO [deg]
+  double cell_probability = 0.0;                             ///< p_e [-]
+  std::optional<double> failure_probability;                 ///< p_f [-]; nullopt: the reference run
+  std::optional<double> position_probability;                ///< p_k|f [-]; nullopt: no position
+  std::optional<double> failure_time_s;                      ///< when the failure happened [s]
+  double end_time_s = 0.0;                                   ///< [s]
+  std::optional<engine::Impact> collision;                   ///< first contact with the facility
+  std::optional<engine::Impact> near_miss;                   ///< first entry of the domain
+};
+
+/// The collisions and near misses of the campaign's leaf cells (the cells that enter P;
+/// a cell refined into children is left out), ordered by case_key.
+std::vector<EventCaseRow> read_event_cases(Database& db, std::int64_t campaign_id);
+
+}  // namespace offrisk::db
