@@ -57,3 +57,6 @@ offrisk_test(offrisk_db_tests
   db_schema_test.cpp
   report_store.cpp)
 target_link_libraries(offrisk_db_tests PRIVATE offrisk::db)
+
+# the HTML report as text (escaping, structure); the browser test is below
+offrisk_test(offrisk_reports_tests reports_html_report_test.cpp)

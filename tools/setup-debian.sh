@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
-# Installs every system package offrisk needs on a fresh Debian 12 machine (run as root).
-# Idempotent: apt-get skips what is installed. Debian packages only; nothing is downloaded
-# from anywhere else and nothing is vendored.
+# Installs everything offrisk needs on a fresh Debian 12 machine (run as root): Debian
+# packages, then the HTML report's charting libraries from the npm registry at the exact
+# versions of reports/web/package-lock.json (into reports/web/node_modules, never
+# committed; the build copies them into the program). Idempotent: apt-get skips what is
+# installed, npm ci reinstalls the locked versions. Nothing else is downloaded and nothing
+# is vendored.
 set -euo pipefail
+cd "$(dirname "$0")/.."
 export DEBIAN_FRONTEND=noninteractive
 packages=(
   build-essential cmake pkg-config   # compiler, CMake 3.25, ctest
@@ -14,7 +18,11 @@ packages=(
   libtomlplusplus-dev                # toml++ 3.3 (input files)
   doctest-dev                        # doctest (tests)
   libbenchmark-dev                   # Google Benchmark (benchmarks)
+  chromium                           # headless browser: the report's test opens it (tests/report_browser_test.sh)
 )
+# npm for the report's libraries: Debian's package, unless a Node.js that brings its own
+# npm is installed already (NodeSource's nodejs provides npm and conflicts with Debian's)
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -23,3 +31,4 @@ if ((${#missing[@]})); then
   apt-get update -qq
   apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+npm ci --prefix reports/web --no-audit --no-fund --loglevel=error

@@ -1,0 +1,314 @@
+// The HTML report; see html_report.hpp. The page is written top to bottom: head (style,
+// the self-check script, the libraries), the sections with their tables and chart
+// containers, then the chart specs (one JSON object, id -> spec) and the script that hands
+// each spec to vega-embed.
+#include "reports/html_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include <fmt/format.h>
+
+#include "reports/html_escape.hpp"
+#include "reports/json.hpp"
+#include "reports/vega_specs.hpp"
+
+namespace offrisk::reports {
+namespace {
+
+/// No request leaves the page: scripts and styles are inline, images only data: URLs
+/// (vega-embed's PNG/SVG export). 'unsafe-eval': Vega compiles its expressions with
+/// Function(), as its builds do.
+constexpr const char* kCsp =
+    "default-src 'none'; script-src 'unsafe-inline' 'unsafe-eval'; style-src 'unsafe-inline'; "
+    "img-src data: blob:";
+
+constexpr const char* kStyle = R"(
+body { font-family: "DejaVu Sans", Arial, sans-serif; margin: 24px auto; max-width: 1100px; color: #222; }
+h1 { font-size: 24px; margin-bottom: 4px; } h2 { font-size: 19px; margin-top: 36px; border-bottom: 1px solid #ccc; }
+p.note { color: #555; font-size: 13px; max-width: 900px; }
+table { border-collapse: collapse; margin: 8px 0 16px; font-size: 13px; }
+th, td { border: 1px solid #ccc; padding: 3px 8px; text-align: left; vertical-align: top; }
+td.num { text-align: right; font-variant-numeric: tabular-nums; }
+th { background: #f2f2f2; }
+.chart { margin: 8px 0 16px; }
+#report-problems { color: #b00; }
+)";
+
+/// Runs before the libraries: every error of the page is written into the page, so that a
+/// reader, and the browser test, see it.
+constexpr const char* kSelfCheck = R"(
+(function () {
+  function note(kind, text) {
+    var add = function () {
+      var box = document.getElementById('report-problems');
+      var li = document.createElement('li');
+      li.className = 'report-' + kind;
+      li.textContent = kind + ': ' + text;
+      box.appendChild(li);
+      box.hidden = false;
+    };
+    if (document.getElementById('report-problems')) add(); else document.addEventListener('DOMContentLoaded', add);
+  }
+  window.addEventListener('error', function (e) { note('error', 'Uncaught ' + e.message); });
+  window.addEventListener('unhandledrejection', function (e) { note('error', 'Unhandled rejection ' + e.reason); });
+  document.addEventListener('securitypolicyviolation', function (e) { note('error', 'CSP blocked ' + e.blockedURI); });
+  var error = console.error, warn = console.warn;
+  console.error = function () { note('error', Array.prototype.join.call(arguments, ' ')); error.apply(console, arguments); };
+  console.warn = function () { note('warning', Array.prototype.join.call(arguments, ' ')); warn.apply(console, arguments); };
+})();
+)";
+
+/// After the libraries and the specs: draw every chart, mark each container when drawn.
+constexpr const char* kDraw = R"(
+(function () {
+  var specs = JSON.parse(document.getElementById('report-specs').textContent);
+  var options = {renderer: 'svg', actions: {export: true, source: false, compiled: false, editor: false}};
+  Promise.all(Object.keys(specs).map(function (id) {
+    return vegaEmbed('#' + id, specs[id], options).then(function () {
+      document.getElementById(id).setAttribute('data-rendered', 'true');
+    }).catch(function (e) { console.error(id + ': ' + e); });
+  })).then(function () { document.body.setAttribute('data-charts-done', 'true'); });
+})();
+)";
+
+std::string num(double v, const char* format = "{:.4g}") {
+  if (!std::isfinite(v)) return "—";
+  return fmt::format(fmt::runtime(format), v);
+}
+
+std::string opt_num(const std::optional<double>& v, const char* format = "{:.4g}") {
+  return v ? num(*v, format) : "—";
+}
+
+/// A table: header cells (already escaped text) and rows of cells; a cell starting with
+/// '#' is a number (right-aligned), the '#' dropped.
+std::string table(const std::vector<std::string>& head, const std::vector<std::vector<std::string>>& body) {
+  std::string out = "<table><thead><tr>";
+  for (const std::string& h : head) out += "<th>" + h + "</th>";
+  out += "</tr></thead><tbody>\n";
+  for (const auto& row : body) {
+    out += "<tr>";
+    for (const std::string& c : row)
+      out += !c.empty() && c[0] == '#' ? "<td class=\"num\">" + c.substr(1) + "</td>" : "<td>" + c + "</td>";
+    out += "</tr>\n";
+  }
+  return out + "</tbody></table>\n";
+}
+
+std::string chart_div(const std::string& id) { return "<div class=\"chart\" id=\"" + id + "\"></div>\n"; }
+
+std::string summary_section(const ReportData& d) {
+  const risk::RiskResult& r = d.result;
+  const auto count = [&](engine::RunStatus s) {
+    return std::count_if(d.runs.begin(), d.runs.end(), [&](const ReportRun& x) { return x.status == s; });
+  };
+  std::vector<std::vector<std::string>> rows = {
+      {"Collision probability P", "#" + num(r.probability_per_approach), "per approach"},
+      {"Annual frequency", "#" + num(r.frequency_per_year), "per year (P × " + num(d.approaches_per_year) +
+                                                                  " approaches per year)"},
+      {"Unassessed probability", "#" + num(r.unassessed_probability),
+       "per approach: Cases that diverged, timed out or have not run; not in P"},
+      {"Reference term", "#" + num(r.reference_probability), "per approach: runs without a failure"},
+      {"Near misses", d.near_miss_counts ? "counted as collisions" : "not counted", "the source paper counts them"},
+      {"Cases", "#" + fmt::format("{}", r.cases), fmt::format("{} counted, {} unassessed", r.cases_counted,
+                                                             r.cases_unassessed)},
+      {"Collisions, near misses", "#" + fmt::format("{}, {}", count(engine::RunStatus::kCollision),
+                                                   count(engine::RunStatus::kNearMiss)),
+       "runs that enter P"},
+  };
+  std::string out = "<h2 id=\"summary\">Summary</h2>\n";
+  out += table({"Quantity", "Value", "Unit, meaning"}, rows);
+  out += table({"Campaign", "Vessel", "Facility", "Store", "Created (UTC)", "Engine version", "Seed", "Input hash"},
+               {{html_escape(d.campaign_name), html_escape(d.vessel_name), html_escape(d.facility_name),
+                 html_escape(d.store), html_escape(d.created_utc), html_escape(d.engine_version),
+                 "#" + fmt::format("{}", d.seed), html_escape(d.input_hash)}});
+  return out;
+}
+
+std::string histogram_section(const risk::RiskResult& r) {
+  std::string out = "<h2 id=\"histogram\">Collision velocity</h2>\n";
+  out += "<p class=\"note\">Probability per approach of the counted runs by the speed of the tanker's point of "
+         "first contact (a near miss: of its first entry into the domain), in bins of 0.1 m/s; a speed of 3 m/s or "
+         "more is in the last bin. Normal component: the part into the facility (source paper, Figure 13).</p>\n";
+  out += chart_div("chart-histogram");
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t i = 0; i < r.normal_speed_histogram.size(); ++i) {
+    const risk::HistogramBin& b = r.normal_speed_histogram[i];
+    const double total = i < r.total_speed_histogram.size() ? r.total_speed_histogram[i].probability : NAN;
+    if (b.probability == 0.0 && total == 0.0) continue;
+    rows.push_back({"#" + num(b.lower_mps, "{:.1f}") + " – " + num(b.upper_mps, "{:.1f}"), "#" + num(b.probability),
+                    "#" + num(total)});
+  }
+  if (rows.empty()) return out + "<p class=\"note\">No counted collision or near miss: every bin is empty.</p>\n";
+  return out + table({"Speed bin [m/s]", "P, normal component [-]", "P, total speed [-]"}, rows) +
+         "<p class=\"note\">Bins that are empty in both are left out of the table.</p>\n";
+}
+
+std::string runs_section(const ReportData& d) {
+  std::string out = "<h2 id=\"runs\">Colliding and near-miss runs</h2>\n";
+  if (d.runs.empty()) return out + "<p class=\"note\">No run ended in a collision or a near miss.</p>\n";
+  std::vector<std::vector<std::string>> rows;
+  for (const ReportRun& run : d.runs) {
+    const auto& impact = run.status == engine::RunStatus::kCollision ? run.collision : run.near_miss;
+    rows.push_back({html_escape(run.case_key), run.status == engine::RunStatus::kCollision ? "collision" : "near miss",
+                    engine::failure_name(run.failure), "#" + opt_num(run.at_distance_m, "{:.0f}"),
+                    "#" + num(run.wind_from_deg, "{:.0f}"), "#" + num(run.waves_from_deg, "{:.0f}"),
+                    "#" + num(run.current_towards_deg, "{:.0f}"), "#" + num(run_weight(run, d.result), "{:.3g}"),
+                    "#" + (impact ? num(impact->time, "{:.0f}") : "—"),
+                    "#" + (impact ? num(impact->speed, "{:.2f}") : "—"),
+                    "#" + (impact ? num(impact->normal_speed, "{:.2f}") : "—"),
+                    "#" + (impact ? num(impact->energy / 1e6, "{:.3g}") : "—")});
+  }
+  out += "<p class=\"note\">Impact values are those of the first contact (collision) or of the first entry into "
+         "the domain (near miss). Wind and waves: direction they come from; current: direction it goes to; "
+         "clockwise from north.</p>\n";
+  return out + table({"Case key", "Ended in", "Failure", "Failure at distance to go [m]", "Wind from [deg]",
+                      "Waves from [deg]", "Current to [deg]", "Probability per approach [-]", "Time [s]",
+                      "Speed [m/s]", "Normal speed [m/s]", "Energy [MJ]"},
+                     rows);
+}
+
+std::string contributions_section(const risk::RiskResult& r) {
+  std::string out = "<h2 id=\"contributions\">Contributions and sensitivities</h2>\n";
+  out += "<p class=\"note\">Share of P from each failure type (\"none\": the runs without a failure), each failure "
+         "position and each sector of each climate component.</p>\n";
+  out += chart_div("chart-contributions");
+  std::vector<std::vector<std::string>> rows;
+  const auto add = [&](const std::vector<risk::Contribution>& list, const char* group) {
+    for (const risk::Contribution& c : list)
+      rows.push_back({group, html_escape(c.label), "#" + num(c.probability), "#" + num(100.0 * c.fraction, "{:.1f}")});
+  };
+  add(r.by_failure, "failure type");
+  add(r.by_position, "failure position");
+  add(r.by_wind_sector, "wind sector");
+  add(r.by_wave_sector, "wave sector");
+  add(r.by_current_sector, "current sector");
+  out += table({"By", "Entry", "Probability per approach [-]", "Share of P [%]"}, rows);
+  out += "<p class=\"note\">Sensitivity tornado: the elasticity (p/P)·∂P/∂p is the relative change of P for a "
+         "relative change of one failure probability p (P is linear in each p: ∂P/∂p is exact).</p>\n";
+  out += chart_div("chart-tornado");
+  std::vector<std::vector<std::string>> srows;
+  for (const risk::Sensitivity& s : r.sensitivities)
+    srows.push_back({engine::failure_name(s.failure), "#" + num(s.p), "#" + num(s.dP_dp), "#" + num(s.elasticity)});
+  return out + table({"Failure type", "p per approach [-]", "∂P/∂p [-]", "Elasticity [-]"}, srows);
+}
+
+std::string rounds_section(const ReportData& d) {
+  std::string out = "<h2 id=\"rounds\">Refinement rounds</h2>\n" + chart_div("chart-rounds");
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t i = 0; i < d.rounds.size(); ++i) {
+    const ReportRound& x = d.rounds[i];
+    std::string p = opt_num(x.probability_per_approach);
+    if (!x.probability_per_approach && i + 1 == d.rounds.size())
+      p = num(d.result.probability_per_approach) + " (computed for this report)";
+    rows.push_back({"#" + fmt::format("{}", x.round), "#" + fmt::format("{}", x.cases_added), "#" + p,
+                    x.stop_rule ? html_escape(*x.stop_rule) : "—"});
+  }
+  return out + table({"Round", "Cases added", "P per approach [-]", "Stop rule"}, rows);
+}
+
+std::string inputs_section(const ReportData& d) {
+  std::vector<std::vector<std::string>> rows;
+  for (const ReportInput& f : d.inputs)
+    rows.push_back({html_escape(f.path), f.kind.empty() ? "—" : html_escape(f.kind),
+                    f.name.empty() ? "—" : html_escape(f.name), html_escape(f.content_hash)});
+  return "<h2 id=\"inputs\">Input files</h2>\n<p class=\"note\">As stored verbatim in the store (table "
+         "input_file).</p>\n" +
+         table({"Path", "Kind", "Name", "Content hash"}, rows);
+}
+
+}  // namespace
+
+int worst_run(const std::vector<ReportRun>& runs) {
+  for (const engine::RunStatus wanted : {engine::RunStatus::kCollision, engine::RunStatus::kNearMiss}) {
+    int best = -1;
+    double best_energy = -INFINITY;
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const ReportRun& r = runs[i];
+      const auto& impact = wanted == engine::RunStatus::kCollision ? r.collision : r.near_miss;
+      if (r.status != wanted || !impact) continue;
+      if (best < 0 || impact->energy > best_energy) best = static_cast<int>(i), best_energy = impact->energy;
+    }
+    if (best >= 0) return best;
+  }
+  return runs.empty() ? -1 : 0;
+}
+
+double run_weight(const ReportRun& run, const risk::RiskResult& result) {
+  if (!run.failure_probability) {
+    const double sum = std::accumulate(result.sensitivities.begin(), result.sensitivities.end(), 0.0,
+                                       [](double s, const risk::Sensitivity& x) { return s + x.p; });
+    return run.cell_probability * (1.0 - sum);
+  }
+  return run.cell_probability * *run.failure_probability * run.position_probability.value_or(1.0);
+}
+
+std::string run_label(const ReportRun& run) {
+  std::string failure = run.failure == engine::FailureType::kNone ? "no failure" : engine::failure_name(run.failure);
+  if (run.at_distance_m) failure += fmt::format(" at {:.0f} m", *run.at_distance_m);
+  return fmt::format("{}; wind from {:.0f}°, waves from {:.0f}°, current to {:.0f}°", failure, run.wind_from_deg,
+                     run.waves_from_deg, run.current_towards_deg);
+}
+
+std::string render_html_report(const ReportData& d, const ChartLibraries& lib) {
+  std::vector<ChartSpec> charts;
+  charts.push_back(histogram_chart(d.result));
+  charts.push_back(plan_chart(d, false));
+  charts.push_back(plan_chart(d, true));
+  const ReportRun* selected =
+      d.selected_run >= 0 && d.selected_run < static_cast<int>(d.runs.size()) ? &d.runs[d.selected_run] : nullptr;
+  std::vector<ChartSpec> traces = selected ? trace_charts(*selected, d.vessel_name) : std::vector<ChartSpec>();
+  charts.insert(charts.end(), traces.begin(), traces.end());
+  charts.push_back(contributions_chart(d.result));
+  charts.push_back(tornado_chart(d.result));
+  const std::optional<ChartSpec> exceedance = exceedance_chart(d.result);
+  if (exceedance) charts.push_back(*exceedance);
+  charts.push_back(rounds_chart(d.rounds, d.result));
+
+  const std::string title = "offrisk report: " + html_escape(d.campaign_name);
+  std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
+  h += fmt::format("<meta http-equiv=\"Content-Security-Policy\" content=\"{}\">\n", kCsp);
+  h += "<title>" + title + "</title>\n<style>" + std::string(kStyle) + "</style>\n";
+  h += "<script>" + std::string(kSelfCheck) + "</script>\n";
+  h += "<script>" + script_safe_js(lib.vega) + "</script>\n";
+  h += "<script>" + script_safe_js(lib.vega_lite) + "</script>\n";
+  h += "<script>" + script_safe_js(lib.vega_embed) + "</script>\n";
+  h += "</head>\n<body>\n<h1>" + title + "</h1>\n";
+  h += "<ul id=\"report-problems\" hidden></ul>\n";
+  h += summary_section(d) + histogram_section(d.result);
+
+  h += "<h2 id=\"plan\">Plan view</h2>\n<p class=\"note\">Earth frame, north up, the same scale on both axes; the "
+       "facility as placed at the start of a run, its domain (outline + margin, dashed: entering it is a near miss), "
+       "the connection point (green) and the midship tracks of the colliding and near-miss runs.</p>\n";
+  h += chart_div("chart-plan") + chart_div("chart-plan-zoom");
+
+  h += "<h2 id=\"traces\">Time traces of one run</h2>\n";
+  if (selected) {
+    h += "<p class=\"note\">Run " + html_escape(selected->case_key) + ": " + html_escape(run_label(*selected)) +
+         ". Engine, rudder and tugs as in the source paper's Figures 12 and 15; dashed: the failure and the first "
+         "contact or domain entry. Another run: <code>offrisk report STORE --html OUT --case KEY</code>.</p>\n";
+    for (const ChartSpec& c : traces) h += chart_div(c.id);
+  } else {
+    h += "<p class=\"note\">No run ended in a collision or a near miss: there is no run to show.</p>\n";
+  }
+
+  h += contributions_section(d.result);
+  h += "<h2 id=\"exceedance\">Impact energy</h2>\n";
+  h += exceedance ? "<p class=\"note\">Probability per approach that the impact energy ½(m + a)v<sub>n</sub>² is e "
+                    "or more (counted runs).</p>\n" + chart_div("chart-exceedance")
+                  : "<p class=\"note\">No counted run has an impact energy.</p>\n";
+  h += rounds_section(d) + runs_section(d) + inputs_section(d);
+  h += "<p class=\"note\">Charts: " + html_escape(lib.versions) + " (inlined; the report needs no network).</p>\n";
+
+  std::string specs = "{";
+  for (std::size_t i = 0; i < charts.size(); ++i)
+    specs += (i ? ",\n" : "\n") + json_string(charts[i].id) + ": " + charts[i].json;
+  specs += "\n}";
+  h += "<script type=\"application/json\" id=\"report-specs\">" + script_safe_json(specs) + "</script>\n";
+  h += "<script>" + std::string(kDraw) + "</script>\n</body>\n</html>\n";
+  return h;
+}
+
+}  // namespace offrisk::reports
