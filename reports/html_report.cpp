@@ -116,7 +116,7 @@ std::string summary_section(const ReportData& d) {
                                                              r.cases_unassessed)},
       {"Collisions, near misses", "#" + fmt::format("{}, {}", count(engine::RunStatus::kCollision),
                                                    count(engine::RunStatus::kNearMiss)),
-       "runs that enter P"},
+       "runs of the cells that enter P (leaf cells)"},
   };
   std::string out = "<h2 id=\"summary\">Summary</h2>\n";
   out += table({"Quantity", "Value", "Unit, meaning"}, rows);
