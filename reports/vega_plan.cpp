@@ -82,7 +82,7 @@ JsonObject point(double t, const char* series, double value, bool order = false)
 ChartSpec panel(const char* id, const std::string& title, const char* y_title, const std::vector<JsonObject>& data,
                 const std::string& events, double t0, double t1, const char* interpolate = "linear",
                 const char* y_extra = R"(, "axis": {"minExtent": 110, "format": ",.4~r"})") {
-  const std::string spec = std::string("{") + kSchema + R"(,
+  const std::string spec = std::string("{") + kSchema + R"json(,
   "title": {"text": @TITLE@, "anchor": "start", "fontSize": 13},
   "width": 760, "height": 140,
   "datasets": {"trace": @ROWS@, "events": @EVENTS@},
@@ -106,7 +106,7 @@ ChartSpec panel(const char* id, const std::string& title, const char* y_title, c
      "encoding": {"x": {"field": "time_s", "type": "quantitative"},
                   "y": {"field": "label_y_px", "type": "quantitative", "scale": null}, "text": {"field": "event"}}}
   ]
-})";
+})json";
   return {id, fill(spec, {{"@TITLE@", json_string(title)},
                           {"@ROWS@", rows(data)},
                           {"@EVENTS@", events},
@@ -164,7 +164,7 @@ ChartSpec plan_chart(const ReportData& d, bool zoom) {
   const double pad = zoom ? std::max(150.0, 0.6 * std::max(box.e1 - box.e0, box.n1 - box.n0)) : 100.0;
   const MapFrame f = map_frame(box, pad);
 
-  const std::string spec = std::string("{") + kSchema + R"(,
+  const std::string spec = std::string("{") + kSchema + R"json(,
   "title": @TITLE@,
   "width": @WIDTH@, "height": @HEIGHT@,
   "datasets": {"shapes": @SHAPES@, "tracks": @TRACKS@, "events": @EVENTS@,
@@ -203,7 +203,7 @@ ChartSpec plan_chart(const ReportData& d, bool zoom) {
      "mark": {"type": "point", "shape": "diamond", "size": 60, "filled": true, "color": "#27ae60"},
      "encoding": {"tooltip": {"field": "label"}}}
   ]
-})";
+})json";
   const std::string title = zoom ? "Near the facility: outline, domain (dashed), first contact or domain entry (crosses)"
                                  : "Plan view: the tracks of the colliding and near-miss runs";
   return {zoom ? "chart-plan-zoom" : "chart-plan",

@@ -31,7 +31,7 @@ ChartSpec histogram_chart(const risk::RiskResult& r) {
   };
   add(r.normal_speed_histogram, "normal component");
   add(r.total_speed_histogram, "total speed");
-  const std::string spec = std::string("{") + kSchema + R"(,
+  const std::string spec = std::string("{") + kSchema + R"json(,
   "datasets": {"bins": @BINS@}, "data": {"name": "bins"},
   "facet": {"row": {"field": "component", "type": "nominal", "title": null,
                     "sort": ["normal component", "total speed"], "header": {"labelFontSize": 13}}},
@@ -43,12 +43,12 @@ ChartSpec histogram_chart(const risk::RiskResult& r) {
             "scale": {"domain": [0, 3]}, "title": "Speed at impact or domain entry [m/s]"},
       "x2": {"field": "upper_mps"},
       "y": {"field": "probability", "type": "quantitative", "title": "Probability per approach [-]",
-            "axis": {"format": ".2~g"}},
+            "axis": {"labelExpr": "datum.value === 0 ? '0' : format(datum.value, '.2~e')"}},
       "color": {"field": "component", "type": "nominal", "legend": null,
                 "scale": {"domain": ["normal component", "total speed"], "range": ["#c0392b", "#2c6fbb"]}}
     }
   }
-})";
+})json";
   return {"chart-histogram", fill(spec, {{"@BINS@", rows(data)}})};
 }
 
@@ -64,7 +64,7 @@ ChartSpec contributions_chart(const risk::RiskResult& r) {
   add(r.by_wind_sector, "wind sector");
   add(r.by_wave_sector, "wave sector");
   add(r.by_current_sector, "current sector");
-  const std::string spec = std::string("{") + kSchema + R"(,
+  const std::string spec = std::string("{") + kSchema + R"json(,
   "datasets": {"contributions": @ROWS@}, "data": {"name": "contributions"},
   "facet": {"row": {"field": "group", "type": "nominal", "title": null,
                     "sort": ["failure type", "failure position", "wind sector", "wave sector", "current sector"],
@@ -81,7 +81,7 @@ ChartSpec contributions_chart(const risk::RiskResult& r) {
                   {"field": "fraction", "title": "share of P", "format": ".1%"}]
     }
   }
-})";
+})json";
   return {"chart-contributions", fill(spec, {{"@ROWS@", rows(data)}})};
 }
 
@@ -95,7 +95,7 @@ ChartSpec tornado_chart(const risk::RiskResult& r) {
     data.push_back(JsonObject().add("failure", engine::failure_name(x.failure)).add("p", x.p)
                        .add("dP_dp", x.dP_dp).add("elasticity", x.elasticity)
                        .add("effect", x.elasticity < 0.0 ? "raising p lowers P" : "raising p raises P"));
-  const std::string spec = std::string("{") + kSchema + R"(,
+  const std::string spec = std::string("{") + kSchema + R"json(,
   "datasets": {"sensitivities": @ROWS@}, "data": {"name": "sensitivities"},
   "width": 480, "height": {"step": 22},
   "layer": [
@@ -111,7 +111,7 @@ ChartSpec tornado_chart(const risk::RiskResult& r) {
                    {"field": "elasticity", "title": "elasticity [-]", "format": ".3~g"}]}},
     {"mark": {"type": "rule", "color": "#333"}, "encoding": {"x": {"datum": 0}}}
   ]
-})";
+})json";
   return {"chart-tornado", fill(spec, {{"@ROWS@", rows(data)}})};
 }
 
@@ -121,7 +121,7 @@ std::optional<ChartSpec> exceedance_chart(const risk::RiskResult& r) {
     if (p.probability > 0.0 && std::isfinite(p.energy_J))  // a log axis has no place for 0
       data.push_back(JsonObject().add("energy_MJ", p.energy_J / 1e6).add("probability", p.probability));
   if (data.empty()) return std::nullopt;
-  const std::string spec = std::string("{") + kSchema + R"(,
+  const std::string spec = std::string("{") + kSchema + R"json(,
   "datasets": {"exceedance": @ROWS@}, "data": {"name": "exceedance"},
   "width": 640, "height": 240,
   "mark": {"type": "line", "interpolate": "step-before", "point": true, "tooltip": true, "color": "#c0392b"},
@@ -130,7 +130,7 @@ std::optional<ChartSpec> exceedance_chart(const risk::RiskResult& r) {
     "y": {"field": "probability", "type": "quantitative", "scale": {"type": "log"},
           "title": "P(E >= e) per approach [-]", "axis": {"format": ".0e"}}
   }
-})";
+})json";
   return ChartSpec{"chart-exceedance", fill(spec, {{"@ROWS@", rows(data)}})};
 }
 
@@ -147,18 +147,18 @@ ChartSpec rounds_chart(const std::vector<ReportRound>& rounds, const risk::RiskR
                          .add("source", "computed for this report"));
     }
   }
-  const std::string spec = std::string("{") + kSchema + R"(,
+  const std::string spec = std::string("{") + kSchema + R"json(,
   "datasets": {"rounds": @ROWS@}, "data": {"name": "rounds"},
   "width": 480, "height": 200,
   "mark": {"type": "line", "point": {"size": 70, "filled": true}, "tooltip": true, "color": "#2c6fbb"},
   "encoding": {
     "x": {"field": "round", "type": "ordinal", "title": "Refinement round", "axis": {"labelAngle": 0}},
     "y": {"field": "probability", "type": "quantitative", "title": "P per approach [-]",
-          "scale": {"zero": false}, "axis": {"format": ".3~g"}},
+          "scale": {"zero": false}, "axis": {"labelExpr": "format(datum.value, '.3~e')"}},
     "tooltip": [{"field": "round"}, {"field": "probability", "title": "P per approach [-]", "format": ".4~g"},
                 {"field": "source"}]
   }
-})";
+})json";
   return {"chart-rounds", fill(spec, {{"@ROWS@", rows(data)}})};
 }
 }  // namespace offrisk::reports
