@@ -66,3 +66,22 @@ target_link_libraries(offrisk_db_tests PRIVATE offrisk::db)
 
 # the HTML report as text (escaping, structure); the browser test is below
 offrisk_test(offrisk_reports_tests reports_html_report_test.cpp)
+
+# the HTML report in headless Chromium: a hand-made store (report_store.hpp), `offrisk
+# report` on it, the DOM Chromium leaves (report_browser_test.sh). Skipped (77) only when
+# chromium is missing; tools/setup-debian.sh installs it.
+add_executable(offrisk_make_report_store make_report_store.cpp report_store.cpp)
+target_link_libraries(offrisk_make_report_store PRIVATE offrisk::db offrisk::engine offrisk::warnings)
+target_include_directories(offrisk_make_report_store PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(offrisk_make_report_store PRIVATE OFFRISK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+foreach(mode charts hostile)
+  if(mode STREQUAL "charts")
+    set(_name "report: opens in headless Chromium with every chart drawn and no console error")
+  else()
+    set(_name "report: a hostile vessel or campaign name shows as text and runs nothing")
+  endif()
+  add_test(NAME ${_name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh $<TARGET_FILE:offrisk>
+                   $<TARGET_FILE:offrisk_make_report_store> ${CMAKE_CURRENT_BINARY_DIR}/report_browser_${mode} ${mode})
+  set_tests_properties(${_name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS browser)
+endforeach()

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# The HTML report in a real browser (campaign.md §7): writes the hand-made store of
+# tests/report_store.hpp, runs `offrisk report` on it, opens the report in headless
+# Chromium and reads the DOM Chromium dumps once the page has settled.
+#
+#   report_browser_test.sh OFFRISK MAKE_STORE WORKDIR charts|hostile
+#
+# charts:  every chart container holds an <svg> drawn by vega-embed and is marked
+#          data-rendered; the page's own error list (#report-problems: uncaught errors,
+#          console.error/warn, CSP violations) is empty; Chromium logged no console
+#          message; P is the value worked out on paper (7.5e-4).
+# hostile: the store's campaign and vessel are named with markup that would run script;
+#          the names show as text (escaped in the dumped DOM, also inside a chart's SVG
+#          title) and nothing of them ran: no extra <script>, no data-pwned mark.
+# Exit 77 (ctest's SKIP_RETURN_CODE) only when chromium is not installed.
+set -euo pipefail
+offrisk=$1 make_store=$2 work=$3 mode=$4
+command -v chromium >/dev/null 2>&1 || { echo "SKIP: chromium is not installed (tools/setup-debian.sh installs it)"; exit 77; }
+
+rm -rf "$work"
+mkdir -p "$work"
+fail() { echo "FAIL ($mode): $*" >&2; exit 1; }
+
+if [[ $mode == hostile ]]; then "$make_store" "$work/store.db" --hostile; else "$make_store" "$work/store.db"; fi
+"$offrisk" report "$work/store.db" --html "$work/report.html" >"$work/report.out"
+
+# --virtual-time-budget: Chromium runs the page's timers on virtual time until it is idle
+# (or the budget is spent), then dumps the DOM as the scripts left it. timeout: a dialog
+# (an alert() that got through) blocks headless Chromium for ever
+timeout 90 chromium --headless=new --no-sandbox --disable-gpu --no-first-run --user-data-dir="$work/profile" \
+  --enable-logging=stderr --v=0 --virtual-time-budget=10000 --dump-dom "file://$work/report.html" \
+  >"$work/dom.html" 2>"$work/chromium.log" ||
+  fail "chromium failed or did not finish in 90 s (exit $?; an alert() blocks it; see $work/chromium.log)"
+dom=$work/dom.html
+grep -q 'data-charts-done="true"' "$dom" || fail "the charts did not finish drawing"
+if grep -q '<li class="report-' "$dom"; then
+  grep -o '<li class="report-[^<]*' "$dom" >&2
+  fail "the page recorded errors or warnings"
+fi
+if grep -E 'CONSOLE|Uncaught' "$work/chromium.log" >&2; then fail "Chromium logged console messages"; fi
+
+if [[ $mode == charts ]]; then
+  for id in chart-histogram chart-plan chart-plan-zoom chart-trace-engine chart-trace-telegraph chart-trace-rudder \
+            chart-trace-tug-force chart-trace-tug-direction chart-trace-hawser chart-trace-distance \
+            chart-contributions chart-tornado chart-exceedance chart-rounds; do
+    # the container, marked drawn, with an <svg> first inside it
+    grep -qE "id=\"$id\"[^>]*data-rendered=\"true\"[^>]*>(<[^>]*>)*<svg" "$dom" || fail "chart $id was not drawn"
+  done
+  grep -q '<td class="num">0.00075</td>' "$dom" || fail "P is not 7.5e-4 per approach"
+else
+  ! grep -q 'data-pwned="' "$dom" || fail "script from a hostile name ran (data-pwned set)"
+  [[ $(grep -o '<script' "$dom" | wc -l) == 6 ]] || fail "the page has $(grep -o '<script' "$dom" | wc -l) scripts, expected 6"
+  grep -q '<h1>offrisk report: &lt;script&gt;alert(1)&lt;/script&gt;</h1>' "$dom" || fail "the campaign name is not shown as text"
+  grep -q "<td>&lt;/script&gt;&lt;script&gt;document.documentElement.setAttribute('data-pwned','script')" "$dom" ||
+    fail "the vessel name is not shown as text in the inputs table"
+  grep -q "<text[^>]*>Engine (&lt;/script&gt;&lt;script&gt;document" "$dom" ||
+    fail "the vessel name is not shown as text in the engine chart's title"
+fi
+echo "ok ($mode): $(wc -c <"$work/report.html") bytes"
