@@ -46,8 +46,10 @@ offrisk_test(offrisk_risk_tests
 target_link_libraries(offrisk_risk_tests PRIVATE offrisk::risk offrisk::db TBB::tbb)
 
 offrisk_test(offrisk_cli_tests
+  report_store.cpp
   tools_cli_test.cpp
-  tools_query_cli_test.cpp)
+  tools_query_cli_test.cpp
+  tools_report_cli_test.cpp)
 target_link_libraries(offrisk_cli_tests PRIVATE offrisk::db)
 add_dependencies(offrisk_cli_tests offrisk)
 
