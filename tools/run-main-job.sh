@@ -25,3 +25,4 @@ echo "== the default campaign (216 environments x 7 failures x 2 positions): bui
 "$offrisk" run scenarios/campaigns/default.toml --db build/default-campaign.db
 echo "== the risk numbers of the default campaign, from the store alone"
 "$offrisk" query build/default-campaign.db
+"$offrisk" report build/default-campaign.db --html build/default-campaign.html
