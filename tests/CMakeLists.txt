@@ -38,6 +38,7 @@ offrisk_test(offrisk_scenarios_tests
 
 offrisk_test(offrisk_risk_tests
   risk_matrix_test.cpp
+  risk_refine_test.cpp
   risk_scheduler_test.cpp)
 target_link_libraries(offrisk_risk_tests PRIVATE offrisk::risk TBB::tbb)
 
