@@ -1,8 +1,8 @@
 # offrisk_db: the SQLite store — the one schema definition with its migrations, RAII
 # wrappers of the prepared-statement lifecycle, the batched writer and the readers
 # (campaign.md §4, style.md §3.7). SQLite and fmt stay private: the headers expose
-# neither.
-add_library(offrisk_db database.cpp schema.cpp store.cpp)
+# neither. It stores risk/ types (refinement trees, rounds) and knows no physics.
+add_library(offrisk_db database.cpp refinement.cpp schema.cpp store.cpp)
 add_library(offrisk::db ALIAS offrisk_db)
 target_include_directories(offrisk_db PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(offrisk_db PUBLIC offrisk::engine PRIVATE SQLite::SQLite3 fmt::fmt offrisk::warnings)
+target_link_libraries(offrisk_db PUBLIC offrisk::engine offrisk::risk PRIVATE SQLite::SQLite3 fmt::fmt offrisk::warnings)

@@ -199,8 +199,67 @@ CREATE TABLE round (
 ) STRICT;
 )sql";
 
+// Version 2: the geometry of refinement (campaign.md §6). Each cell carries the box it
+// stands for (the interval of every axis around the values run) and the axis its parent
+// was bisected along; failure positions form a tree per failure (parent, round, the
+// interval of distance to go each stands for), so a cell can refine its positions alone;
+// a round records its unassessed probability; the view leaf_case lists the Cases that
+// enter P with their weights.
+constexpr const char* kVersion2 = R"sql(
+ALTER TABLE environment_cell ADD COLUMN wind_from_lower_deg REAL;        -- the box of the cell [deg]; NULL: from the campaign's sectors
+ALTER TABLE environment_cell ADD COLUMN wind_from_upper_deg REAL;
+ALTER TABLE environment_cell ADD COLUMN waves_from_lower_deg REAL;
+ALTER TABLE environment_cell ADD COLUMN waves_from_upper_deg REAL;
+ALTER TABLE environment_cell ADD COLUMN current_towards_lower_deg REAL;
+ALTER TABLE environment_cell ADD COLUMN current_towards_upper_deg REAL;
+ALTER TABLE environment_cell ADD COLUMN wind_speed_lower_mps REAL;       -- [m/s]
+ALTER TABLE environment_cell ADD COLUMN wind_speed_upper_mps REAL;
+ALTER TABLE environment_cell ADD COLUMN hs_lower_m REAL;                 -- [m]
+ALTER TABLE environment_cell ADD COLUMN hs_upper_m REAL;
+ALTER TABLE environment_cell ADD COLUMN current_speed_lower_mps REAL;    -- [m/s]
+ALTER TABLE environment_cell ADD COLUMN current_speed_upper_mps REAL;
+ALTER TABLE environment_cell ADD COLUMN split_axis TEXT CHECK (split_axis IN
+  ('wind_from', 'waves_from', 'current_towards', 'wind_speed', 'hs', 'current_speed'));  -- NULL in round 1
+CREATE INDEX environment_cell_by_parent ON environment_cell (parent_cell_id);
+
+ALTER TABLE failure_position ADD COLUMN parent_position_index INTEGER CHECK (parent_position_index >= 0);  -- NULL: a campaign position
+ALTER TABLE failure_position ADD COLUMN round INTEGER NOT NULL DEFAULT 1 CHECK (round >= 1);
+ALTER TABLE failure_position ADD COLUMN lower_m REAL;                    -- the interval of distance to go it stands for [m]
+ALTER TABLE failure_position ADD COLUMN upper_m REAL;                    -- NULL: from the campaign's positions
+CREATE TRIGGER failure_position_parent BEFORE INSERT ON failure_position
+WHEN NEW.parent_position_index IS NOT NULL AND NOT EXISTS (
+  SELECT 1 FROM failure_position p WHERE p.campaign_id = NEW.campaign_id AND p.failure = NEW.failure
+                                     AND p.position_index = NEW.parent_position_index)
+BEGIN
+  SELECT RAISE(ABORT, 'failure_position.parent_position_index: no such position of this failure');
+END;
+
+ALTER TABLE round ADD COLUMN unassessed_probability REAL;                -- diverged, timed-out or missing runs' weight [-]
+
+-- The Cases that enter P: in leaf cells, at positions no finer position of the same cell
+-- and failure supersedes; weight = p_e (1 - sum p_f) for the reference run, p_e p_f p_k|f
+-- otherwise.
+CREATE VIEW leaf_case AS
+SELECT c.case_key, c.campaign_id, c.cell_id, c.failure, c.position_index, c.at_distance_m, c.round,
+       e.probability * (CASE WHEN c.failure = 'none'
+         THEN 1.0 - (SELECT total(t.probability_per_approach) FROM failure_type t WHERE t.campaign_id = c.campaign_id)
+         ELSE f.probability_per_approach * coalesce(p.probability, 1.0) END) AS weight
+FROM run_case c
+JOIN environment_cell e ON e.cell_id = c.cell_id
+LEFT JOIN failure_type f ON f.campaign_id = c.campaign_id AND f.name = c.failure
+LEFT JOIN failure_position p ON p.campaign_id = c.campaign_id AND p.failure = c.failure
+                            AND p.position_index = c.position_index
+WHERE NOT EXISTS (SELECT 1 FROM environment_cell k WHERE k.parent_cell_id = c.cell_id)
+  AND NOT EXISTS (SELECT 1 FROM run_case s
+                  JOIN failure_position q ON q.campaign_id = s.campaign_id AND q.failure = s.failure
+                                         AND q.position_index = s.position_index
+                  WHERE s.cell_id = c.cell_id AND s.failure = c.failure
+                    AND q.parent_position_index = c.position_index);
+)sql";
+
 const std::vector<Migration> kMigrations = {
     {1, "campaign, inputs, probability tables, cases, outcomes, traces, rounds", kVersion1},
+    {2, "refinement: cell boxes, position trees, unassessed probability per round, the leaf_case view", kVersion2},
 };
 
 }  // namespace

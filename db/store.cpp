@@ -1,6 +1,8 @@
 // The writers and readers of store.hpp: the columns of db/schema.cpp bound in order.
 #include "db/store.hpp"
 
+#include "db/columns.hpp"
+
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -30,19 +32,6 @@ std::string placeholders(int n) {
 // a REAL that is not optional in the engine: NULL is how SQLite stored a NaN
 double real_or_nan(const Statement& st, int column) {
   return st.column_is_null(column) ? kNaN : st.column_double(column);
-}
-
-RunStatus status_from_name(const std::string& name) {
-  for (RunStatus s : {RunStatus::kConnected, RunStatus::kAbortedClear, RunStatus::kNearMiss,
-                      RunStatus::kCollision, RunStatus::kDiverged, RunStatus::kTimeout})
-    if (name == engine::status_name(s)) return s;
-  throw DbError(fmt::format("unknown status '{}' -- in: outcome.status", name));
-}
-
-engine::FailureType failure_from_column(const std::string& name) {
-  if (auto f = engine::failure_from_name(name)) return *f;
-  throw DbError(fmt::format("unknown failure '{}' (known: none, {}) -- in: run_case.failure", name,
-                            engine::failure_names()));
 }
 
 // Outcome::reason is a `const char*` to a static sentence; a reason read back points into
@@ -105,6 +94,19 @@ std::optional<engine::Impact> read_impact(const Statement& st, int first) {
 
 }  // namespace
 
+RunStatus status_from_name(const std::string& name) {
+  for (RunStatus s : {RunStatus::kConnected, RunStatus::kAbortedClear, RunStatus::kNearMiss,
+                      RunStatus::kCollision, RunStatus::kDiverged, RunStatus::kTimeout})
+    if (name == engine::status_name(s)) return s;
+  throw DbError(fmt::format("unknown status '{}' -- in: outcome.status", name));
+}
+
+engine::FailureType failure_from_column(const std::string& name) {
+  if (auto f = engine::failure_from_name(name)) return *f;
+  throw DbError(fmt::format("unknown failure '{}' (known: none, {}) -- in: run_case.failure", name,
+                            engine::failure_names()));
+}
+
 // --- campaign and probability tables ---------------------------------------------------
 
 std::int64_t insert_campaign(Database& db, const CampaignRow& row) {
@@ -140,8 +142,11 @@ std::vector<std::int64_t> insert_cells(Database& db, std::int64_t campaign_id,
   Statement st(db,
                "INSERT INTO environment_cell (cell_id, campaign_id, round, parent_cell_id, wind_sector, "
                "wave_sector, current_sector, wind_speed_mps, wind_from_deg, hs_m, tp_s, waves_from_deg, "
-               "current_speed_mps, current_towards_deg, probability) VALUES (" +
-                   placeholders(15) + ")");
+               "current_speed_mps, current_towards_deg, probability, wind_from_lower_deg, wind_from_upper_deg, "
+               "waves_from_lower_deg, waves_from_upper_deg, current_towards_lower_deg, current_towards_upper_deg, "
+               "wind_speed_lower_mps, wind_speed_upper_mps, hs_lower_m, hs_upper_m, current_speed_lower_mps, "
+               "current_speed_upper_mps, split_axis) VALUES (" +
+                   placeholders(28) + ")");
   std::vector<std::int64_t> ids;
   ids.reserve(rows.size());
   for (const EnvironmentCellRow& r : rows) {
@@ -160,7 +165,23 @@ std::vector<std::int64_t> insert_cells(Database& db, std::int64_t campaign_id,
         .bind(12, r.waves_from_deg)
         .bind(13, r.current_speed_mps)
         .bind(14, r.current_towards_deg)
-        .bind(15, r.probability);
+        .bind(15, r.probability)
+        .bind(16, r.wind_from_lower_deg)
+        .bind(17, r.wind_from_upper_deg)
+        .bind(18, r.waves_from_lower_deg)
+        .bind(19, r.waves_from_upper_deg)
+        .bind(20, r.current_towards_lower_deg)
+        .bind(21, r.current_towards_upper_deg)
+        .bind(22, r.wind_speed_lower_mps)
+        .bind(23, r.wind_speed_upper_mps)
+        .bind(24, r.hs_lower_m)
+        .bind(25, r.hs_upper_m)
+        .bind(26, r.current_speed_lower_mps)
+        .bind(27, r.current_speed_upper_mps);
+    if (r.split_axis)
+      st.bind(28, *r.split_axis);
+    else
+      st.bind(28, std::nullopt);
     st.run();
     ids.push_back(db.last_insert_rowid());
   }
@@ -183,13 +204,21 @@ void insert_failure_positions(Database& db, std::int64_t campaign_id,
   Transaction tx(db);
   Statement st(db,
                "INSERT INTO failure_position (campaign_id, failure, position_index, at_distance_m, "
-               "probability) VALUES (?1, ?2, ?3, ?4, ?5)");
+               "probability, parent_position_index, round, lower_m, upper_m) VALUES (" +
+                   placeholders(9) + ")");
   for (const FailurePositionRow& r : rows) {
     st.bind(1, campaign_id)
         .bind(2, engine::failure_name(r.failure))
         .bind(3, r.position_index)
         .bind(4, r.at_distance_m)
-        .bind(5, r.probability);
+        .bind(5, r.probability)
+        .bind(7, r.round)
+        .bind(8, r.lower_m)
+        .bind(9, r.upper_m);
+    if (r.parent_position_index)
+      st.bind(6, *r.parent_position_index);
+    else
+      st.bind(6, std::nullopt);
     st.run();
   }
   tx.commit();
@@ -219,9 +248,13 @@ void insert_run_cases(Database& db, std::int64_t campaign_id, const std::vector<
 void insert_round(Database& db, std::int64_t campaign_id, const RoundRow& row) {
   Transaction tx(db);
   Statement st(db,
-               "INSERT INTO round (campaign_id, round, cases_added, probability_per_approach, stop_rule) "
-               "VALUES (?1, ?2, ?3, ?4, ?5)");
-  st.bind(1, campaign_id).bind(2, row.round).bind(3, row.cases_added).bind(4, row.probability_per_approach);
+               "INSERT INTO round (campaign_id, round, cases_added, probability_per_approach, stop_rule, "
+               "unassessed_probability) VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
+  st.bind(1, campaign_id)
+      .bind(2, row.round)
+      .bind(3, row.cases_added)
+      .bind(4, row.probability_per_approach)
+      .bind(6, row.unassessed_probability);
   if (row.stop_rule)
     st.bind(5, *row.stop_rule);
   else
@@ -231,12 +264,12 @@ void insert_round(Database& db, std::int64_t campaign_id, const RoundRow& row) {
 }
 
 void finish_round(Database& db, std::int64_t campaign_id, int round, double probability_per_approach,
-                  const std::optional<std::string>& stop_rule) {
+                  const std::optional<std::string>& stop_rule, const std::optional<double>& unassessed_probability) {
   Transaction tx(db);
   Statement st(db,
-               "UPDATE round SET probability_per_approach = ?3, stop_rule = ?4 "
+               "UPDATE round SET probability_per_approach = ?3, stop_rule = ?4, unassessed_probability = ?5 "
                "WHERE campaign_id = ?1 AND round = ?2");
-  st.bind(1, campaign_id).bind(2, round).bind(3, probability_per_approach);
+  st.bind(1, campaign_id).bind(2, round).bind(3, probability_per_approach).bind(5, unassessed_probability);
   if (stop_rule)
     st.bind(4, *stop_rule);
   else

@@ -61,6 +61,16 @@ struct EnvironmentCellRow {
   double current_speed_mps = 0.0;    ///< [m/s], >= 0
   double current_towards_deg = 0.0;  ///< [deg]
   double probability = 0.0;          ///< p_e per approach [-], in [0, 1]
+  // schema v2: the box the cell stands for (lower <= the value run <= upper, directions
+  // unwrapped around it); nullopt: a point, or a cell written before v2, whose box
+  // follows from the campaign's sectors (risk/refine.hpp)
+  std::optional<double> wind_from_lower_deg, wind_from_upper_deg;              ///< [deg]
+  std::optional<double> waves_from_lower_deg, waves_from_upper_deg;            ///< [deg]
+  std::optional<double> current_towards_lower_deg, current_towards_upper_deg;  ///< [deg]
+  std::optional<double> wind_speed_lower_mps, wind_speed_upper_mps;            ///< [m/s]
+  std::optional<double> hs_lower_m, hs_upper_m;                                ///< [m]
+  std::optional<double> current_speed_lower_mps, current_speed_upper_mps;      ///< [m/s]
+  std::optional<std::string> split_axis;  ///< the axis the parent was bisected along (risk::axis_name); nullopt in round 1
 };
 
 /// A row of `failure_type` (without its campaign_id).
@@ -76,6 +86,10 @@ struct FailurePositionRow {
   int position_index = 0;                                    ///< k, >= 0
   double at_distance_m = 0.0;                                ///< fails at distance to go <= this [m]
   double probability = 0.0;                                  ///< p_k|f [-], in [0, 1]
+  // schema v2: the position tree of a failure (risk/refine.hpp)
+  std::optional<int> parent_position_index{};  ///< the position this one bisects; nullopt: a campaign position
+  int round = 1;                             ///< the round that added it, >= 1
+  std::optional<double> lower_m{}, upper_m{};  ///< the interval of distance to go it stands for [m]; nullopt: from the campaign
 };
 
 /// A row of `run_case` (without its campaign_id): one Case of the run matrix.
@@ -94,6 +108,7 @@ struct RoundRow {
   std::int64_t cases_added = 0;                     ///< >= 0
   std::optional<double> probability_per_approach;   ///< P after the round [-]; nullopt: not yet computed
   std::optional<std::string> stop_rule;             ///< the rule that ended refinement; nullopt: none
+  std::optional<double> unassessed_probability{};   ///< schema v2: weight of diverged, timed-out, missing runs [-]
 };
 
 /// One finished Case: its key, the engine's Outcome and (for collisions and near misses;
@@ -130,10 +145,11 @@ void insert_run_cases(Database& db, std::int64_t campaign_id, const std::vector<
 /// Inserts a round. Storing a round twice is an error.
 void insert_round(Database& db, std::int64_t campaign_id, const RoundRow& row);
 
-/// Sets the P and the stop rule of a stored round. Throws DbError when there is no such
-/// round.
+/// Sets the P, the stop rule and the unassessed probability of a stored round. Throws
+/// DbError when there is no such round.
 void finish_round(Database& db, std::int64_t campaign_id, int round, double probability_per_approach,
-                  const std::optional<std::string>& stop_rule);
+                  const std::optional<std::string>& stop_rule,
+                  const std::optional<double>& unassessed_probability = std::nullopt);
 
 /// Writes one batch of finished Cases in ONE transaction: each Case's outcome row (its
 /// presence marks the Case done) and its trace rows. All or nothing: when any row fails

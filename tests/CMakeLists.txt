@@ -51,7 +51,8 @@ offrisk_test(offrisk_allocation_tests engine_no_allocation_test.cpp)
 
 # the SQLite store: temporary files under /tmp, removed at the end of each test
 offrisk_test(offrisk_db_tests
+  db_refinement_test.cpp
   db_store_test.cpp
   db_database_test.cpp
   db_schema_test.cpp)
-target_link_libraries(offrisk_db_tests PRIVATE offrisk::db)
+target_link_libraries(offrisk_db_tests PRIVATE offrisk::db offrisk::risk)

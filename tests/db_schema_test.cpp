@@ -70,7 +70,8 @@ TEST_SUITE("db/schema") {
     const TempFile file("strict");
     Database db(file.path);
     migrate(db);
-    Statement st(db, "SELECT name, strict FROM pragma_table_list WHERE schema = 'main' AND name NOT LIKE 'sqlite_%'");
+    Statement st(db, "SELECT name, strict FROM pragma_table_list WHERE schema = 'main' AND type = 'table' "
+                     "AND name NOT LIKE 'sqlite_%'");
     int tables = 0;
     while (st.step()) {
       CAPTURE(st.column_text(0));
