@@ -3,37 +3,29 @@
 // touched, so a bad file creates no database. Results are committed one batch per
 // transaction; running again on the same store skips the stored keys. Ctrl-C finishes the
 // runs in flight, commits them and exits with status 3 (campaign incomplete).
-#include <atomic>
-#include <cmath>
-#include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <ctime>
 #include <memory>
 #include <string>
-#include <thread>
 #include <unordered_set>
 #include <vector>
 
 #include <fmt/format.h>
-#include <tbb/global_control.h>
-#include <unistd.h>
 
 #include "db/database.hpp"
+#include "db/refinement.hpp"
 #include "db/schema.hpp"
 #include "db/store.hpp"
-#include "engine/units.hpp"
 #include "reports/json.hpp"
 #include "risk/matrix.hpp"
-#include "risk/scheduler.hpp"
+#include "risk/refine.hpp"
 #include "scenarios/campaign_file.hpp"
 #include "tools/commands.hpp"
+#include "tools/run_loop.hpp"
+#include "tools/stored_campaign.hpp"
 
 namespace offrisk::tools {
 namespace {
-
-std::atomic<bool> g_interrupted{false};
-extern "C" void on_sigint(int) { g_interrupted.store(true); }
 
 struct RunOptions {
   std::string campaign;
@@ -52,20 +44,6 @@ std::string utc_now() {
   return buf;
 }
 
-// FNV-1a 64 over texts, in order, as 16 hex digits (the store's content and input hashes)
-std::string text_hash(const std::vector<const std::string*>& texts) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (const std::string* t : texts)
-    for (const char ch : *t) h = (h ^ static_cast<unsigned char>(ch)) * 0x100000001b3ull;
-  return risk::key_text(h);
-}
-
-std::string input_hash(const scenarios::Campaign& c) {
-  std::vector<const std::string*> texts;
-  for (const auto& f : c.inputs) texts.push_back(&f.content);
-  return text_hash(texts);
-}
-
 // a new store gets the campaign, its inputs verbatim, the probability tables and every Case
 void write_campaign(db::Database& store, const scenarios::Campaign& c, const risk::Matrix& m, const std::string& hash) {
   db::Transaction tx(store);
@@ -74,32 +52,13 @@ void write_campaign(db::Database& store, const scenarios::Campaign& c, const ris
   std::vector<db::InputFileRow> inputs;
   for (const auto& f : c.inputs) inputs.push_back({f.path, text_hash({&f.content}), f.content});
   db::insert_input_files(store, id, inputs);
-  std::vector<db::EnvironmentCellRow> cells;
-  for (const risk::EnvironmentCell& e : m.cells) {
-    db::EnvironmentCellRow r;
-    r.wind_sector = e.wind;
-    r.wave_sector = e.waves;
-    r.current_sector = e.current;
-    r.wind_speed_mps = e.env.wind_speed;
-    r.wind_from_deg = e.env.wind_from / engine::kDeg;
-    r.hs_m = e.env.hs;
-    r.tp_s = e.env.tp;
-    r.waves_from_deg = e.env.waves_from / engine::kDeg;
-    r.current_speed_mps = e.env.current_n.norm();
-    r.current_towards_deg = std::atan2(e.env.current_n.y(), e.env.current_n.x()) / engine::kDeg;
-    r.probability = e.probability;
-    cells.push_back(r);
-  }
-  const std::vector<std::int64_t> cell_ids = db::insert_cells(store, id, cells);
+  // the probability tables with the boxes and intervals refinement starts from (schema v2)
+  const risk::RefineTable geometry = risk::initial_table(c, m);
+  const std::vector<std::int64_t> cell_ids = db::insert_cells(store, id, db::cell_rows(geometry));
   std::vector<db::FailureTypeRow> types;
-  std::vector<db::FailurePositionRow> positions;
-  for (const auto& f : c.failures) {
-    types.push_back({f.type, f.probability});
-    for (std::size_t k = 0; k < f.at_distance.size(); ++k)
-      positions.push_back({f.type, static_cast<int>(k), f.at_distance[k], f.position_probability[k]});
-  }
+  for (const auto& f : c.failures) types.push_back({f.type, f.probability});
   db::insert_failure_types(store, id, types);
-  db::insert_failure_positions(store, id, positions);
+  db::insert_failure_positions(store, id, db::position_rows(geometry));
   std::vector<db::RunCaseRow> cases;
   for (const risk::RunCase& rc : m.cases) {
     db::RunCaseRow r;
@@ -113,7 +72,9 @@ void write_campaign(db::Database& store, const scenarios::Campaign& c, const ris
     cases.push_back(r);
   }
   db::insert_run_cases(store, id, cases);
-  db::insert_round(store, id, {1, static_cast<std::int64_t>(m.cases.size()), std::nullopt, std::nullopt});
+  db::RoundRow round;
+  round.cases_added = static_cast<std::int64_t>(m.cases.size());
+  db::insert_round(store, id, round);
   tx.commit();
 }
 
@@ -139,56 +100,30 @@ void run_campaign(const RunOptions& o) {
     }
   }
 
-  const std::unordered_set<std::string> done = db::stored_keys(store);
+  // the matrix's keys not stored yet (a refined store holds more: those are refine's)
+  const std::unordered_set<std::string> stored = db::stored_keys(store);
   std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < m.cases.size(); ++i)
-    if (!done.count(risk::key_text(m.cases[i].key))) todo.push_back(i);
+    if (!stored.count(risk::key_text(m.cases[i].key))) todo.push_back(i);
+  const std::size_t done = m.cases.size() - todo.size();
 
-  const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-  std::signal(SIGINT, on_sigint);
-  const bool tty = isatty(2);
-  const auto start = std::chrono::steady_clock::now();
-  auto last_report = start;
-  std::size_t ran = 0, failed = 0, collisions = 0, near_misses = 0;
-  std::vector<db::StoredOutcome> batch;
-  risk::run_cases(c, m, todo, o.batch, [&](std::vector<risk::CaseResult>& results) {
-    batch.clear();
-    for (risk::CaseResult& r : results) {
-      const engine::RunStatus s = r.outcome.status;
-      failed += s == engine::RunStatus::kDiverged || s == engine::RunStatus::kTimeout;
-      collisions += s == engine::RunStatus::kCollision;
-      near_misses += s == engine::RunStatus::kNearMiss;
-      batch.push_back({risk::key_text(r.key), r.outcome, std::move(r.trace)});
-    }
-    db::write_outcomes(store, batch);  // one transaction: a kill loses at most this batch
-    ran += results.size();
-    const auto now = std::chrono::steady_clock::now();
-    const double wall = std::chrono::duration<double>(now - start).count();
-    if (tty || std::chrono::duration<double>(now - last_report).count() >= 5.0 || ran == todo.size()) {
-      const double rate = wall > 0.0 ? static_cast<double>(ran) / wall : 0.0;
-      const double eta = rate > 0.0 ? static_cast<double>(todo.size() - ran) / rate : 0.0;
-      std::fprintf(stderr, "%s%zu/%zu runs (%zu done before), %.1f runs/s, ETA %.0f s, %zu collisions, %zu near misses%s",
-                   tty ? "\r" : "", done.size() + ran, m.cases.size(), done.size(), rate, eta, collisions, near_misses,
-                   tty ? "   " : "\n");
-      last_report = now;
-    }
-  }, [] { return g_interrupted.load(); });
-  if (tty) std::fputc('\n', stderr);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const RunStats r = run_into_store(store, c, m, todo, done, m.cases.size(), o.threads, o.batch);
+  const std::size_t ran = r.ran, failed = r.failed, collisions = r.collisions, near_misses = r.near_misses;
+  const double wall = r.wall_s;
+  const unsigned threads = r.threads;
 
   if (o.json) {
     reports::JsonObject j;
-    j.add("runs_done", static_cast<long long>(done.size() + ran)).add("runs_total", static_cast<long long>(m.cases.size()))
+    j.add("runs_done", static_cast<long long>(done + ran)).add("runs_total", static_cast<long long>(m.cases.size()))
         .add("runs_this_time", static_cast<long long>(ran)).add("runs_failed", static_cast<long long>(failed))
         .add("collisions", static_cast<long long>(collisions)).add("near_misses", static_cast<long long>(near_misses))
-        .add("wall_s", wall).add("complete", done.size() + ran == m.cases.size());
+        .add("wall_s", wall).add("complete", done + ran == m.cases.size());
     std::printf("%s\n", j.str().c_str());
   } else {
     std::printf("%s", fmt::format("{}: {}/{} runs stored ({} this time in {:.1f} s on {} threads), {} diverged or timed out\n",
-                                  o.db, done.size() + ran, m.cases.size(), ran, wall, threads, failed).c_str());
+                                  o.db, done + ran, m.cases.size(), ran, wall, threads, failed).c_str());
   }
-  if (done.size() + ran < m.cases.size()) throw CampaignIncomplete("interrupted: the campaign is incomplete; run again to finish it");
+  if (done + ran < m.cases.size()) throw CampaignIncomplete("interrupted: the campaign is incomplete; run again to finish it");
 }
 
 }  // namespace

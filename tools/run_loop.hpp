@@ -1,0 +1,32 @@
+// The campaign's run loop, shared by `offrisk run` and `offrisk refine` (campaign.md §3):
+// Cases run on TBB in blocks, each block's outcomes committed in one transaction (a kill
+// loses at most that batch; running again skips stored keys), progress on stderr, Ctrl-C
+// finishes the runs in flight, commits them and stops.
+#pragma once
+#include <cstddef>
+#include <vector>
+
+#include "db/database.hpp"
+#include "risk/matrix.hpp"
+#include "scenarios/campaign_file.hpp"
+
+namespace offrisk::tools {
+
+struct RunStats {
+  std::size_t ran = 0, failed = 0, collisions = 0, near_misses = 0;  ///< this time; failed: diverged or timed out
+  double wall_s = 0.0;
+  unsigned threads = 1;
+  bool interrupted = false;  ///< Ctrl-C stopped it before every Case of todo ran
+};
+
+/// Runs the Cases of m at todo (indices into m.cases) into store, batch Cases per
+/// committed transaction, on threads worker threads (0: all cores). Progress lines count
+/// done_before + this time's runs out of total. Installs the SIGINT handler.
+RunStats run_into_store(db::Database& store, const scenarios::Campaign& c, const risk::Matrix& m,
+                        const std::vector<std::size_t>& todo, std::size_t done_before, std::size_t total,
+                        unsigned threads, std::size_t batch);
+
+/// Whether Ctrl-C has been pressed since the handler was installed.
+bool interrupted();
+
+}  // namespace offrisk::tools
