@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 #include <string_view>
+#include <tuple>
 
 #include <sqlite3.h>
 
@@ -61,7 +62,10 @@ void read_cells(Database& db, std::int64_t campaign_id, risk::RiskTable& t) {
   }
 }
 
-void read_failures(Database& db, std::int64_t campaign_id, risk::RiskTable& t) {
+// per failure (RiskTable order), the parent of each position (-1: a campaign position)
+using PositionParents = std::vector<std::vector<std::int32_t>>;
+
+void read_failures(Database& db, std::int64_t campaign_id, risk::RiskTable& t, PositionParents& parents) {
   Statement types(db,
                   "SELECT name, probability_per_approach FROM failure_type WHERE campaign_id = ?1 ORDER BY rowid");
   types.bind(1, campaign_id);
@@ -76,10 +80,11 @@ void read_failures(Database& db, std::int64_t campaign_id, risk::RiskTable& t) {
     f.probability = types.column_double(1);
     t.failures.push_back(f);
   }
+  parents.assign(t.failures.size(), {});
 
   Statement positions(db,
-                      "SELECT failure, position_index, at_distance_m, probability FROM failure_position "
-                      "WHERE campaign_id = ?1 ORDER BY failure, position_index");
+                      "SELECT failure, position_index, at_distance_m, probability, parent_position_index "
+                      "FROM failure_position WHERE campaign_id = ?1 ORDER BY failure, position_index");
   positions.bind(1, campaign_id);
   while (positions.step()) {
     const std::string name = positions.column_text(0);
@@ -95,7 +100,31 @@ void read_failures(Database& db, std::int64_t campaign_id, risk::RiskTable& t) {
     }
     f->at_distance_m[k] = positions.column_double(2);
     f->position_probability[k] = positions.column_double(3);
+    auto& parent = parents[static_cast<std::size_t>(f - t.failures.begin())];
+    if (parent.size() <= k) parent.resize(k + 1, -1);
+    parent[k] = positions.column_is_null(4) ? -1 : static_cast<std::int32_t>(positions.column_int64(4));
   }
+}
+
+// Leaves out the Cases at a position their cell refines (schema v2, risk/refine.hpp): the
+// cell also runs that position's children, which carry its probability between them.
+void drop_superseded(risk::RiskTable& t, const PositionParents& parents) {
+  // (cell, failure, position) of every failure Case whose position has a parent
+  std::vector<std::tuple<std::int32_t, std::int32_t, std::int32_t>> refined;
+  for (const risk::RiskCase& c : t.cases) {
+    if (c.failure < 0 || c.position < 0) continue;
+    const std::int32_t p = parents[static_cast<std::size_t>(c.failure)][static_cast<std::size_t>(c.position)];
+    if (p >= 0) refined.emplace_back(c.cell, c.failure, p);
+  }
+  if (refined.empty()) return;  // an unrefined campaign: nothing to do
+  std::sort(refined.begin(), refined.end());
+  t.cases.erase(std::remove_if(t.cases.begin(), t.cases.end(),
+                               [&](const risk::RiskCase& c) {
+                                 return c.failure >= 0 && c.position >= 0 &&
+                                        std::binary_search(refined.begin(), refined.end(),
+                                                           std::make_tuple(c.cell, c.failure, c.position));
+                               }),
+                t.cases.end());
 }
 
 // the index of a cell_id in t.cells (sorted by cell_id); last is a hint, as Cases come
@@ -217,8 +246,10 @@ risk::RiskTable read_risk_table(Database& db, std::int64_t campaign_id) {
     t.approaches_per_year = st.column_double(0);
   }
   read_cells(db, campaign_id, t);
-  read_failures(db, campaign_id, t);
+  PositionParents parents;
+  read_failures(db, campaign_id, t, parents);
   read_cases(db, campaign_id, t);
+  drop_superseded(t, parents);
   return t;
 }
 

@@ -1,5 +1,6 @@
 // db/refinement: a refinement tree written round by round reads back as it was, the
-// leaf_case view gives the Cases of P with weights summing to 1, a store of schema v1
+// leaf_case view gives the Cases of P with weights summing to 1 (and the risk reader the
+// same P), a store of schema v1
 // migrates and reads with round 1's boxes from the campaign, and rounds read back with
 // their relative changes.
 #include <doctest/doctest.h>
@@ -10,8 +11,10 @@
 
 #include "db/database.hpp"
 #include "db/refinement.hpp"
+#include "db/risk_reader.hpp"
 #include "db/schema.hpp"
 #include "db/store.hpp"
+#include "risk/query.hpp"
 #include "risk/refine.hpp"
 #include "tests/temp_file.hpp"
 
@@ -183,6 +186,10 @@ TEST_SUITE("db/refinement") {
     db::Statement n(store, "SELECT count(*) FROM leaf_case");
     REQUIRE(n.step());
     CHECK(static_cast<std::size_t>(n.column_int64(0)) == leaves.size());
+    // and the risk query reads the same P from the refined store (refined positions' parents left out)
+    const risk::RiskResult r = risk::evaluate(db::read_risk_table(store, id));
+    CHECK(r.probability_per_approach == doctest::Approx(p).epsilon(1e-12));
+    CHECK(r.unassessed_probability == 0.0);
 
     const std::vector<risk::RoundRecord> rounds = db::read_rounds(store, id);
     REQUIRE(rounds.size() == 4);
