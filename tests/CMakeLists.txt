@@ -47,7 +47,8 @@ target_link_libraries(offrisk_risk_tests PRIVATE offrisk::risk offrisk::db TBB::
 
 offrisk_test(offrisk_cli_tests
   tools_cli_test.cpp
-  tools_query_cli_test.cpp)
+  tools_query_cli_test.cpp
+  tools_refine_test.cpp)
 target_link_libraries(offrisk_cli_tests PRIVATE offrisk::db)
 add_dependencies(offrisk_cli_tests offrisk)
 

@@ -30,6 +30,7 @@ void register_sim(CLI::App& app);
 void register_matrix(CLI::App& app);
 void register_query(CLI::App& app);
 void register_export(CLI::App& app);
+void register_refine(CLI::App& app);
 
 /// Writes text to path, replacing it; throws std::runtime_error naming the path on failure.
 void write_file(const std::string& path, const std::string& text);

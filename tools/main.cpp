@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   tools::register_run(app);
   tools::register_query(app);
   tools::register_export(app);
+  tools::register_refine(app);
   try {
     app.parse(argc, argv);  // subcommand callbacks run inside parse()
   } catch (const CLI::Success& e) {
