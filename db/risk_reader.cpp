@@ -250,6 +250,10 @@ risk::RiskTable read_risk_table(Database& db, std::int64_t campaign_id) {
   read_failures(db, campaign_id, t, parents);
   read_cases(db, campaign_id, t);
   drop_superseded(t, parents);
+  for (std::size_t f = 0; f < t.failures.size(); ++f) {
+    t.failures[f].position_parent = parents[f];
+    t.failures[f].position_parent.resize(t.failures[f].position_probability.size(), -1);
+  }
   return t;
 }
 

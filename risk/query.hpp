@@ -65,6 +65,9 @@ struct RiskFailure {
   double probability = 0.0;                  ///< p_f per approach [-]
   std::vector<double> at_distance_m;         ///< positions [m]
   std::vector<double> position_probability;  ///< p_k|f [-]
+  /// The position each one refines (risk/refine.hpp: a child carries half its parent's
+  /// p_k|f); -1, or an empty vector: a campaign position. The campaign positions sum to 1.
+  std::vector<std::int32_t> position_parent{};
 };
 
 /// One Case with its stored outcome.

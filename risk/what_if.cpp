@@ -226,15 +226,38 @@ void apply_overrides(RiskTable& t, const std::vector<Override>& overrides, const
                                       sum, sum));
   }
 
-  // positions: p_k|f of each failure touched must still sum to 1
+  // positions: p_k|f of each failure's campaign positions must still sum to 1; a position
+  // a refinement round added (refine.hpp) follows its campaign position by the same factor
   for (const auto& [f, set] : positions_set) {
     RiskFailure& rf = t.failures[f];
+    const auto root_of = [&](std::size_t k) {
+      while (k < rf.position_parent.size() && rf.position_parent[k] >= 0) k = static_cast<std::size_t>(rf.position_parent[k]);
+      return k;
+    };
     std::map<int, double> stored;
     for (std::size_t k = 0; k < rf.position_probability.size(); ++k)
-      stored[static_cast<int>(k)] = rf.position_probability[k];
+      if (root_of(k) == k) stored[static_cast<int>(k)] = rf.position_probability[k];
+    for (const auto& [k, p] : set)
+      if (!stored.count(k))
+        throw OverrideError(fmt::format("{}: position {} was added by refinement (it refines position {}); set the "
+                                        "campaign position instead",
+                                        position_paths[f][k], k, root_of(static_cast<std::size_t>(k))));
     const std::string group = fmt::format("failure.{}.position", engine::failure_name(rf.type));
-    for (const auto& [k, p] : resolve_group(group, "position", stored, set, o.renormalise))
-      rf.position_probability[static_cast<std::size_t>(k)] = p;
+    const std::map<int, double> value = resolve_group(group, "position", stored, set, o.renormalise);
+    const std::vector<double> before = rf.position_probability;
+    for (std::size_t k = 0; k < rf.position_probability.size(); ++k) {
+      const std::size_t root = root_of(k);
+      const double now = value.at(static_cast<int>(root)), was = before[root];
+      if (root == k) {
+        rf.position_probability[k] = now;
+      } else if (was > 0.0) {
+        rf.position_probability[k] = before[k] * (now / was);
+      } else if (now > 0.0) {
+        throw OverrideError(fmt::format("{}: the position has probability 0 in the store and was refined, so its "
+                                        "refined positions cannot be rescaled (got {}, expected 0)",
+                                        group, now));
+      }
+    }
   }
 
   // sectors, component by component in a fixed order (wind, waves, current)

@@ -8,7 +8,10 @@
 //   failure.TYPE              p_f, the probability per approach of failure TYPE
 //                             (engine, rudder, human, tug, squall, tide_rip, blackout, ...)
 //   failure.TYPE.position[K]  p_k|f, the probability that TYPE happens at its position K
-//                             (from 0, the order of failure_position.position_index)
+//                             (from 0, the order of failure_position.position_index); a
+//                             campaign position: the positions a refinement round added
+//                             below it (RiskFailure::position_parent) are rescaled by the
+//                             same factor, and cannot be set themselves
 //   climate.wind[K]           the probability of wind sector K (environment_cell.wind_sector)
 //   climate.waves[K]          the same for the wave sectors
 //   climate.current[K]        the same for the current sectors
@@ -18,7 +21,7 @@
 //
 // Sums (checked after all overrides are applied, for the groups an override touched):
 //   - Σ_f p_f ≤ 1 (the reference run carries 1 − Σ_f p_f);
-//   - Σ_k p_k|f = 1 for a failure whose position was set;
+//   - Σ_k p_k|f = 1 over the campaign positions of a failure whose position was set;
 //   - Σ_K m_K = 1 for a climate component whose sector was set;
 // to within kSumTolerance. A violation is an OverrideError, unless renormalisation is asked
 // for (OverrideOptions::renormalise): then the entries of the group that were NOT set are

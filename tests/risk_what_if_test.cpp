@@ -101,6 +101,24 @@ TEST_SUITE("risk/what_if") {
     CHECK(t.failures[0].position_probability[0] == 0.5);
   }
 
+  TEST_CASE("a campaign position set rescales the positions refinement added below it") {
+    RiskTable t = paper_table();
+    RiskFailure& f = t.failures[0];  // engine: position 0 at 0.75, position 1 at 0.25
+    REQUIRE(f.position_probability.size() == 2);
+    f.position_parent = {-1, -1, 0, 0};  // a round bisected position 0
+    f.at_distance_m.insert(f.at_distance_m.end(), {f.at_distance_m[0] - 50.0, f.at_distance_m[0] + 50.0});
+    f.position_probability.insert(f.position_probability.end(), {0.375, 0.375});
+    const RiskTable refined = t;
+    apply_overrides(t, {parse_override("failure.engine.position[0]=0.5")}, {true});
+    CHECK(t.failures[0].position_probability[0] == 0.5);
+    CHECK(t.failures[0].position_probability[1] == 0.5);
+    CHECK(t.failures[0].position_probability[2] == 0.25);  // still half of their parent
+    CHECK(t.failures[0].position_probability[3] == 0.25);
+    t = refined;
+    CHECK_THROWS_WITH_AS(apply_overrides(t, {parse_override("failure.engine.position[2]=0.5")}),
+                         doctest::Contains("was added by refinement (it refines position 0)"), OverrideError);
+  }
+
   TEST_CASE("a sector probability rescales the cells of the sector") {
     RiskTable t = paper_table();
     apply_overrides(t, {parse_override("climate.wind[0]=0.5")}, {true});
