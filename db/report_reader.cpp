@@ -31,48 +31,6 @@ std::optional<int> optional_int(const Statement& st, int column) {
 
 }  // namespace
 
-std::optional<StoredCampaign> read_campaign(Database& db) {
-  Statement st(db,
-               "SELECT campaign_id, name, engine_version, seed, approaches_per_year, input_hash, created_utc "
-               "FROM campaign ORDER BY campaign_id LIMIT 1");
-  if (!st.step()) return std::nullopt;
-  StoredCampaign c;
-  c.campaign_id = st.column_int64(0);
-  c.row.name = st.column_text(1);
-  c.row.engine_version = st.column_text(2);
-  c.row.seed = st.column_int64(3);
-  c.row.approaches_per_year = st.column_double(4);
-  c.row.input_hash = st.column_text(5);
-  c.row.created_utc = st.column_text(6);
-  return c;
-}
-
-std::vector<InputFileRow> read_input_files(Database& db, std::int64_t campaign_id) {
-  // rowid: the order of insertion (the table has a rowid; its key is (campaign_id, path))
-  Statement st(db, "SELECT path, content_hash, content FROM input_file WHERE campaign_id = ?1 ORDER BY rowid");
-  st.bind(1, campaign_id);
-  std::vector<InputFileRow> rows;
-  while (st.step()) rows.push_back({st.column_text(0), st.column_text(1), st.column_text(2)});
-  return rows;
-}
-
-std::vector<RoundRow> read_rounds(Database& db, std::int64_t campaign_id) {
-  Statement st(db,
-               "SELECT round, cases_added, probability_per_approach, stop_rule FROM round "
-               "WHERE campaign_id = ?1 ORDER BY round");
-  st.bind(1, campaign_id);
-  std::vector<RoundRow> rows;
-  while (st.step()) {
-    RoundRow r;
-    r.round = static_cast<int>(st.column_int64(0));
-    r.cases_added = st.column_int64(1);
-    r.probability_per_approach = st.column_optional_double(2);
-    if (!st.column_is_null(3)) r.stop_rule = st.column_text(3);
-    rows.push_back(r);
-  }
-  return rows;
-}
-
 std::vector<EventCaseRow> read_event_cases(Database& db, std::int64_t campaign_id) {
   Statement st(db,
                "SELECT c.case_key, o.status, c.failure, c.position_index, c.at_distance_m, c.round, "

@@ -19,22 +19,6 @@
 
 namespace offrisk::db {
 
-/// The campaign of a store with its id.
-struct StoredCampaign {
-  std::int64_t campaign_id = 0;
-  CampaignRow row;
-};
-
-/// The store's campaign (the first, when a file holds several), or nullopt for a store
-/// with none (an empty file).
-std::optional<StoredCampaign> read_campaign(Database& db);
-
-/// The campaign's input files, in the order they were stored (the campaign file first).
-std::vector<InputFileRow> read_input_files(Database& db, std::int64_t campaign_id);
-
-/// The campaign's refinement rounds, by round.
-std::vector<RoundRow> read_rounds(Database& db, std::int64_t campaign_id);
-
 /// A Case whose run ended in a collision or a near miss, with what is needed to label it,
 /// weigh it and draw it. Directions in degrees as stored in environment_cell.
 struct EventCaseRow {

@@ -40,6 +40,7 @@ offrisk_test(offrisk_scenarios_tests
 offrisk_test(offrisk_risk_tests
   risk_matrix_test.cpp
   risk_query_test.cpp
+  risk_refine_test.cpp
   risk_scheduler_test.cpp
   risk_what_if_test.cpp
   risk_wire_test.cpp)
@@ -50,6 +51,7 @@ offrisk_test(offrisk_cli_tests
   report_store.cpp
   tools_cli_test.cpp
   tools_query_cli_test.cpp
+  tools_refine_test.cpp
   tools_report_cli_test.cpp)
 target_link_libraries(offrisk_cli_tests PRIVATE offrisk::db)
 add_dependencies(offrisk_cli_tests offrisk)
@@ -68,13 +70,14 @@ offrisk_test(offrisk_allocation_tests engine_no_allocation_test.cpp)
 
 # the SQLite store: temporary files under /tmp, removed at the end of each test
 offrisk_test(offrisk_db_tests
+  db_refinement_test.cpp
   db_risk_reader_test.cpp
   db_store_test.cpp
   db_database_test.cpp
   db_report_reader_test.cpp
   db_schema_test.cpp
   report_store.cpp)
-target_link_libraries(offrisk_db_tests PRIVATE offrisk::db)
+target_link_libraries(offrisk_db_tests PRIVATE offrisk::db offrisk::risk)
 
 # the HTML report as text (escaping, structure); the browser test is below
 offrisk_test(offrisk_reports_tests reports_html_report_test.cpp)

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include "db/database.hpp"
+#include "db/refinement.hpp"
 #include "db/report_reader.hpp"
 #include "db/schema.hpp"
 #include "db/store.hpp"
@@ -30,7 +31,7 @@ TEST_SUITE("db/report_reader") {
     CHECK(inputs[0].path == "scenarios/campaigns/default.toml");
     CHECK(inputs[3].path == "scenarios/cases/../facilities/spread_fpso_west_africa.toml");
     CHECK(inputs[2].content.find(testing::kHostileVesselName) == std::string::npos);  // TOML-quoted in the file
-    const std::vector<db::RoundRow> rounds = db::read_rounds(store, campaign->campaign_id);
+    const std::vector<risk::RoundRecord> rounds = db::read_rounds(store, campaign->campaign_id);
     REQUIRE(rounds.size() == 1);
     CHECK(rounds[0].cases_added == 8);
     CHECK(!rounds[0].probability_per_approach);

@@ -199,7 +199,8 @@ TEST_SUITE("tools/export") {
     }
     const std::string cells = slurp(dir + "/environment_cell.csv");
     CHECK(cells.rfind("cell_id,campaign_id,round,parent_cell_id,wind_sector,", 0) == 0);
-    CHECK(contains(cells, "\r\n1,1,1,,0,0,0,12.5,300,2.5,10,310,0.5,120,0.59999999999999998\r\n"));
+    // schema v2's boxes and split axis follow, NULL (empty) for a cell written without them
+    CHECK(contains(cells, "\r\n1,1,1,,0,0,0,12.5,300,2.5,10,310,0.5,120,0.59999999999999998,,,,,,,,,,,,,\r\n"));
     const std::string types = slurp(dir + "/failure_type.csv");
     CHECK(types == "campaign_id,name,probability_per_approach\r\n1,engine,0.01\r\n1,tug,0.02\r\n");
     // RFC 4180: a field with a comma, a quote or a line break is quoted, quotes doubled

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "db/database.hpp"
+#include "db/refinement.hpp"
 #include "db/report_reader.hpp"
 #include "db/risk_reader.hpp"
 #include "db/schema.hpp"
@@ -120,7 +121,7 @@ void run_report(const ReportOptions& o) {
   d.domain_n = placed.domain_n;
   d.connection_point_n = placed.connection_point_n;
 
-  for (const db::RoundRow& r : db::read_rounds(*store, campaign->campaign_id))
+  for (const risk::RoundRecord& r : db::read_rounds(*store, campaign->campaign_id))
     d.rounds.push_back({r.round, r.cases_added, r.probability_per_approach, r.stop_rule});
   for (const db::EventCaseRow& e : db::read_event_cases(*store, campaign->campaign_id)) {
     d.runs.push_back(report_run(e));

@@ -5,10 +5,7 @@
 // runs in flight, commits them and exits with status 3 (campaign incomplete). Under MPI
 // (tools/mpi.hpp) rank 0 is the only writer and the launcher owns Ctrl-C: an interrupted
 // job keeps every committed block and is finished by running it again.
-#include <atomic>
-#include <cmath>
-#include <chrono>
-#include <csignal>
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <memory>
@@ -20,24 +17,22 @@
 
 #include <fmt/format.h>
 #include <tbb/global_control.h>
-#include <unistd.h>
 
 #include "db/database.hpp"
+#include "db/refinement.hpp"
 #include "db/schema.hpp"
 #include "db/store.hpp"
-#include "engine/units.hpp"
 #include "reports/json.hpp"
 #include "risk/matrix.hpp"
-#include "risk/scheduler.hpp"
+#include "risk/refine.hpp"
 #include "scenarios/campaign_file.hpp"
 #include "tools/commands.hpp"
 #include "tools/mpi.hpp"
+#include "tools/run_loop.hpp"
+#include "tools/stored_campaign.hpp"
 
 namespace offrisk::tools {
 namespace {
-
-std::atomic<bool> g_interrupted{false};
-extern "C" void on_sigint(int) { g_interrupted.store(true); }
 
 struct RunOptions {
   std::string campaign;
@@ -56,20 +51,6 @@ std::string utc_now() {
   return buf;
 }
 
-// FNV-1a 64 over texts, in order, as 16 hex digits (the store's content and input hashes)
-std::string text_hash(const std::vector<const std::string*>& texts) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (const std::string* t : texts)
-    for (const char ch : *t) h = (h ^ static_cast<unsigned char>(ch)) * 0x100000001b3ull;
-  return risk::key_text(h);
-}
-
-std::string input_hash(const scenarios::Campaign& c) {
-  std::vector<const std::string*> texts;
-  for (const auto& f : c.inputs) texts.push_back(&f.content);
-  return text_hash(texts);
-}
-
 // a new store gets the campaign, its inputs verbatim, the probability tables and every Case
 void write_campaign(db::Database& store, const scenarios::Campaign& c, const risk::Matrix& m, const std::string& hash) {
   db::Transaction tx(store);
@@ -78,32 +59,13 @@ void write_campaign(db::Database& store, const scenarios::Campaign& c, const ris
   std::vector<db::InputFileRow> inputs;
   for (const auto& f : c.inputs) inputs.push_back({f.path, text_hash({&f.content}), f.content});
   db::insert_input_files(store, id, inputs);
-  std::vector<db::EnvironmentCellRow> cells;
-  for (const risk::EnvironmentCell& e : m.cells) {
-    db::EnvironmentCellRow r;
-    r.wind_sector = e.wind;
-    r.wave_sector = e.waves;
-    r.current_sector = e.current;
-    r.wind_speed_mps = e.env.wind_speed;
-    r.wind_from_deg = e.env.wind_from / engine::kDeg;
-    r.hs_m = e.env.hs;
-    r.tp_s = e.env.tp;
-    r.waves_from_deg = e.env.waves_from / engine::kDeg;
-    r.current_speed_mps = e.env.current_n.norm();
-    r.current_towards_deg = std::atan2(e.env.current_n.y(), e.env.current_n.x()) / engine::kDeg;
-    r.probability = e.probability;
-    cells.push_back(r);
-  }
-  const std::vector<std::int64_t> cell_ids = db::insert_cells(store, id, cells);
+  // the probability tables with the boxes and intervals refinement starts from (schema v2)
+  const risk::RefineTable geometry = risk::initial_table(c, m);
+  const std::vector<std::int64_t> cell_ids = db::insert_cells(store, id, db::cell_rows(geometry));
   std::vector<db::FailureTypeRow> types;
-  std::vector<db::FailurePositionRow> positions;
-  for (const auto& f : c.failures) {
-    types.push_back({f.type, f.probability});
-    for (std::size_t k = 0; k < f.at_distance.size(); ++k)
-      positions.push_back({f.type, static_cast<int>(k), f.at_distance[k], f.position_probability[k]});
-  }
+  for (const auto& f : c.failures) types.push_back({f.type, f.probability});
   db::insert_failure_types(store, id, types);
-  db::insert_failure_positions(store, id, positions);
+  db::insert_failure_positions(store, id, db::position_rows(geometry));
   std::vector<db::RunCaseRow> cases;
   for (const risk::RunCase& rc : m.cases) {
     db::RunCaseRow r;
@@ -117,13 +79,16 @@ void write_campaign(db::Database& store, const scenarios::Campaign& c, const ris
     cases.push_back(r);
   }
   db::insert_run_cases(store, id, cases);
-  db::insert_round(store, id, {1, static_cast<std::int64_t>(m.cases.size()), std::nullopt, std::nullopt});
+  db::RoundRow round;
+  round.cases_added = static_cast<std::int64_t>(m.cases.size());
+  db::insert_round(store, id, round);
   tx.commit();
 }
 
-// the Cases of m not yet in the store, in matrix order
+// the Cases of m not yet in the store, in matrix order (a refined store holds more keys:
+// those are refine's)
 std::vector<std::size_t> open_store(const RunOptions& o, db::Database& store, const scenarios::Campaign& c,
-                                    const risk::Matrix& m, const std::string& hash, std::size_t& done_before) {
+                                    const risk::Matrix& m, const std::string& hash) {
   db::migrate(store);
   {
     db::Statement q(store, "SELECT input_hash, engine_version FROM campaign LIMIT 1");
@@ -144,11 +109,10 @@ std::vector<std::size_t> open_store(const RunOptions& o, db::Database& store, co
       write_campaign(store, c, m, hash);
     }
   }
-  const std::unordered_set<std::string> done = db::stored_keys(store);
+  const std::unordered_set<std::string> stored = db::stored_keys(store);
   std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < m.cases.size(); ++i)
-    if (!done.count(risk::key_text(m.cases[i].key))) todo.push_back(i);
-  done_before = m.cases.size() - todo.size();
+    if (!stored.count(risk::key_text(m.cases[i].key))) todo.push_back(i);
   return todo;
 }
 
@@ -171,12 +135,11 @@ void run_campaign(const RunOptions& o) {
   const bool distributed = mpi::distributed();
   if (distributed && mpi::rank() != 0) return run_worker(o, c, m);
 
-  std::optional<db::Database> store;
+  std::optional<db::Database> opened;
   std::vector<std::size_t> todo;
-  std::size_t done_before = 0;
   try {
-    store.emplace(o.db);
-    todo = open_store(o, *store, c, m, hash, done_before);
+    opened.emplace(o.db);
+    todo = open_store(o, *opened, c, m, hash);
   } catch (const UsageError&) {
     if (distributed) mpi::broadcast(2);
     throw;
@@ -188,66 +151,29 @@ void run_campaign(const RunOptions& o) {
     mpi::broadcast(0);
     mpi::broadcast(todo);
   }
+  db::Database& store = *opened;
+  const std::size_t done = m.cases.size() - todo.size();
 
-  const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-  if (!distributed) std::signal(SIGINT, on_sigint);  // under MPI the launcher owns Ctrl-C
-  const bool tty = isatty(2);
-  const auto start = std::chrono::steady_clock::now();
-  auto last_report = start;
-  std::size_t ran = 0, failed = 0, collisions = 0, near_misses = 0;
-  std::vector<db::StoredOutcome> batch;
-  const auto sink = [&](std::vector<risk::CaseResult>& results) {
-    batch.clear();
-    for (risk::CaseResult& r : results) {
-      const engine::RunStatus s = r.outcome.status;
-      failed += s == engine::RunStatus::kDiverged || s == engine::RunStatus::kTimeout;
-      collisions += s == engine::RunStatus::kCollision;
-      near_misses += s == engine::RunStatus::kNearMiss;
-      batch.push_back({risk::key_text(r.key), r.outcome, std::move(r.trace)});
-    }
-    db::write_outcomes(*store, batch);  // one transaction: a kill loses at most this batch
-    ran += results.size();
-    const auto now = std::chrono::steady_clock::now();
-    const double wall = std::chrono::duration<double>(now - start).count();
-    if (tty || std::chrono::duration<double>(now - last_report).count() >= 5.0 || ran == todo.size()) {
-      const double rate = wall > 0.0 ? static_cast<double>(ran) / wall : 0.0;
-      const double eta = rate > 0.0 ? static_cast<double>(todo.size() - ran) / rate : 0.0;
-      std::string bar;  // a live bar on a terminal; a plain line every few seconds in a log
-      if (tty) {
-        const std::size_t width = 30, filled = width * (done_before + ran) / std::max<std::size_t>(m.cases.size(), 1);
-        bar = "\r[" + std::string(filled, '#') + std::string(width - filled, ' ') + "] ";
-      }
-      std::fprintf(stderr, "%s%zu/%zu runs (%zu done before), %.1f runs/s, ETA %.0f s, %zu collisions, %zu near misses%s",
-                   bar.c_str(), done_before + ran, m.cases.size(), done_before, rate, eta, collisions, near_misses,
-                   tty ? "   " : "\n");
-      last_report = now;
-    }
-  };
-  if (distributed) {
-    mpi::run_distributed(c, m, todo, o.batch, sink);
-  } else {
-    risk::run_cases(c, m, todo, o.batch, sink, [] { return g_interrupted.load(); });
-  }
-  if (tty) std::fputc('\n', stderr);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const RunStats r = run_into_store(store, c, m, todo, done, m.cases.size(), o.threads, o.batch);
+  const std::size_t ran = r.ran, failed = r.failed, collisions = r.collisions, near_misses = r.near_misses;
+  const double wall = r.wall_s;
+  const unsigned threads = r.threads;
 
-  const std::size_t stored = done_before + ran;
   if (o.json) {
     reports::JsonObject j;
-    j.add("runs_done", static_cast<long long>(stored)).add("runs_total", static_cast<long long>(m.cases.size()))
+    j.add("runs_done", static_cast<long long>(done + ran)).add("runs_total", static_cast<long long>(m.cases.size()))
         .add("runs_this_time", static_cast<long long>(ran)).add("runs_failed", static_cast<long long>(failed))
         .add("collisions", static_cast<long long>(collisions)).add("near_misses", static_cast<long long>(near_misses))
-        .add("wall_s", wall).add("complete", stored == m.cases.size())
+        .add("wall_s", wall).add("complete", done + ran == m.cases.size())
         .add("ranks", static_cast<long long>(mpi::size()));
     std::printf("%s\n", j.str().c_str());
   } else {
     const std::string where = distributed ? fmt::format("{} ranks x {} threads", mpi::size(), threads)
                                           : fmt::format("{} threads", threads);
     std::printf("%s", fmt::format("{}: {}/{} runs stored ({} this time in {:.1f} s on {}), {} diverged or timed out\n",
-                                  o.db, stored, m.cases.size(), ran, wall, where, failed).c_str());
+                                  o.db, done + ran, m.cases.size(), ran, wall, where, failed).c_str());
   }
-  if (stored < m.cases.size()) throw CampaignIncomplete("interrupted: the campaign is incomplete; run again to finish it");
+  if (done + ran < m.cases.size()) throw CampaignIncomplete("interrupted: the campaign is incomplete; run again to finish it");
 }
 
 }  // namespace
