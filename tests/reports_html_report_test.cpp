@@ -180,11 +180,11 @@ TEST_SUITE("reports/html_report runs") {
     CHECK(reports::run_weight(reference, d.result) == doctest::Approx(0.5 * (1.0 - 3e-3)).epsilon(1e-15));
   }
 
-  TEST_CASE("a run's label names its failure, position and climate directions") {
+  TEST_CASE("a run's label names its failure, position and climate directions on the compass") {
     ReportRun r = run("k", engine::RunStatus::kCollision, 1.0);
     r.wind_from_deg = 305.0;
     r.waves_from_deg = 335.0;
-    r.current_towards_deg = 125.0;
-    CHECK(reports::run_label(r) == "engine at 300 m; wind from 305°, waves from 335°, current to 125°");
+    r.current_towards_deg = -145.0;  // as stored: atan2 of the current's components
+    CHECK(reports::run_label(r) == "engine at 300 m; wind from 305°, waves from 335°, current to 215°");
   }
 }
