@@ -106,6 +106,9 @@ TEST_SUITE("tools/refine") {
     const Run missing = run_offrisk("refine /nonexistent/store.db");
     CHECK(missing.status == 2);
     CHECK(contains(missing.err, "/nonexistent/store.db"));
+    const Run help = run_offrisk("refine --help");
+    CHECK(help.status == 0);
+    for (const char* flag : {"--tolerance", "--max-runs", "--until-converged", "--threads", "--json", "--force"}) CHECK(contains(help.out, flag));
   }
 
   TEST_CASE("a refine round runs only new keys, and the next call finishes a round left unfinished") {
