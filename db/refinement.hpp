@@ -18,18 +18,6 @@
 
 namespace offrisk::db {
 
-/// The campaign of a store with its id.
-struct StoredCampaign {
-  std::int64_t campaign_id = 0;
-  CampaignRow row;
-};
-
-/// The store's campaign (the first one: a file normally holds one); nullopt: none.
-std::optional<StoredCampaign> read_campaign(Database& db);
-
-/// The campaign's input files in the order they were written (the campaign file first).
-std::vector<InputFileRow> read_input_files(Database& db, std::int64_t campaign_id);
-
 /// A campaign's refinement tree and the key of each of its Cases (parallel to table.cases).
 struct StoredRefinement {
   risk::RefineTable table;

@@ -439,4 +439,25 @@ std::vector<engine::TraceSample> read_trace(Database& db, const std::string& key
   return trace;
 }
 
+std::optional<StoredCampaign> read_campaign(Database& db) {
+  Statement st(db,
+               "SELECT campaign_id, name, engine_version, seed, approaches_per_year, input_hash, created_utc "
+               "FROM campaign ORDER BY campaign_id LIMIT 1");
+  if (!st.step()) return std::nullopt;
+  StoredCampaign c;
+  c.campaign_id = st.column_int64(0);
+  c.row = {st.column_text(1), st.column_text(2), st.column_int64(3), st.column_double(4), st.column_text(5),
+           st.column_text(6)};
+  return c;
+}
+
+std::vector<InputFileRow> read_input_files(Database& db, std::int64_t campaign_id) {
+  // rowid: the order of insertion (the table has a rowid; its key is (campaign_id, path))
+  Statement st(db, "SELECT path, content_hash, content FROM input_file WHERE campaign_id = ?1 ORDER BY rowid");
+  st.bind(1, campaign_id);
+  std::vector<InputFileRow> rows;
+  while (st.step()) rows.push_back({st.column_text(0), st.column_text(1), st.column_text(2)});
+  return rows;
+}
+
 }  // namespace offrisk::db

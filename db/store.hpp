@@ -119,6 +119,19 @@ struct StoredOutcome {
   std::vector<engine::TraceSample> trace;
 };
 
+/// The campaign of a store with its id.
+struct StoredCampaign {
+  std::int64_t campaign_id = 0;
+  CampaignRow row;
+};
+
+/// The store's campaign (the first one: a file normally holds one); nullopt: none (an
+/// empty store).
+std::optional<StoredCampaign> read_campaign(Database& db);
+
+/// The campaign's input files in the order they were written (the campaign file first).
+std::vector<InputFileRow> read_input_files(Database& db, std::int64_t campaign_id);
+
 /// Inserts a campaign and returns its campaign_id.
 std::int64_t insert_campaign(Database& db, const CampaignRow& row);
 

@@ -34,6 +34,7 @@ offrisk_test(offrisk_engine_tests
 
 offrisk_test(offrisk_scenarios_tests
   scenarios_run_files_test.cpp
+  scenarios_stored_inputs_test.cpp
   scenarios_vessel_file_test.cpp)
 
 offrisk_test(offrisk_risk_tests
@@ -41,16 +42,28 @@ offrisk_test(offrisk_risk_tests
   risk_query_test.cpp
   risk_refine_test.cpp
   risk_scheduler_test.cpp
-  risk_what_if_test.cpp)
+  risk_what_if_test.cpp
+  risk_wire_test.cpp)
 # offrisk::db for tests/paper_store.hpp, which also writes its example as a store
 target_link_libraries(offrisk_risk_tests PRIVATE offrisk::risk offrisk::db TBB::tbb)
 
 offrisk_test(offrisk_cli_tests
+  report_store.cpp
   tools_cli_test.cpp
   tools_query_cli_test.cpp
-  tools_refine_test.cpp)
+  tools_refine_test.cpp
+  tools_report_cli_test.cpp)
 target_link_libraries(offrisk_cli_tests PRIVATE offrisk::db)
 add_dependencies(offrisk_cli_tests offrisk)
+
+# `offrisk run` on the small campaign of tests/data: runs the binary, reads its stores
+offrisk_test(offrisk_campaign_tests
+  tools_campaign_test.cpp)
+target_link_libraries(offrisk_campaign_tests PRIVATE SQLite::SQLite3)
+add_dependencies(offrisk_campaign_tests offrisk)
+if(OFFRISK_WITH_MPI AND MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+  target_compile_definitions(offrisk_campaign_tests PRIVATE OFFRISK_MPIRUN="${MPIEXEC_EXECUTABLE}")
+endif()
 
 # counts every operator new of the process: its own binary, run single-threaded
 offrisk_test(offrisk_allocation_tests engine_no_allocation_test.cpp)
@@ -61,5 +74,29 @@ offrisk_test(offrisk_db_tests
   db_risk_reader_test.cpp
   db_store_test.cpp
   db_database_test.cpp
-  db_schema_test.cpp)
+  db_report_reader_test.cpp
+  db_schema_test.cpp
+  report_store.cpp)
 target_link_libraries(offrisk_db_tests PRIVATE offrisk::db offrisk::risk)
+
+# the HTML report as text (escaping, structure); the browser test is below
+offrisk_test(offrisk_reports_tests reports_html_report_test.cpp)
+
+# the HTML report in headless Chromium: a hand-made store (report_store.hpp), `offrisk
+# report` on it, the DOM Chromium leaves (report_browser_test.sh). Skipped (77) only when
+# chromium is missing; tools/setup-debian.sh installs it.
+add_executable(offrisk_make_report_store make_report_store.cpp report_store.cpp)
+target_link_libraries(offrisk_make_report_store PRIVATE offrisk::db offrisk::engine offrisk::warnings)
+target_include_directories(offrisk_make_report_store PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(offrisk_make_report_store PRIVATE OFFRISK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+foreach(mode charts hostile)
+  if(mode STREQUAL "charts")
+    set(_name "report: opens in headless Chromium with every chart drawn and no console error")
+  else()
+    set(_name "report: a hostile vessel or campaign name shows as text and runs nothing")
+  endif()
+  add_test(NAME ${_name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh $<TARGET_FILE:offrisk>
+                   $<TARGET_FILE:offrisk_make_report_store> ${CMAKE_CURRENT_BINARY_DIR}/report_browser_${mode} ${mode})
+  set_tests_properties(${_name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS browser)
+endforeach()

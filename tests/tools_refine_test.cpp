@@ -1,7 +1,7 @@
 // tools/: `offrisk refine` on a store written by `offrisk run` (cli.md, campaign.md §6): a
 // store of another engine model version is refused unless forced, a round adds and runs
 // only new keys, and a round left unfinished is finished by the next call. Runs the built
-// binary on tests/data/small_campaign.toml (6 Cases of a fraction of a second); output goes
+// binary on tests/data/refine_campaign.toml (6 Cases of a fraction of a second); output goes
 // to temporary files, so the test stays silent.
 #include <doctest/doctest.h>
 
@@ -74,7 +74,7 @@ void exec(const std::string& db, const std::string& sql) {
 
 // a store of the small campaign, every Case run
 void run_small(const std::string& db) {
-  const Run r = run_offrisk("run " + source_path("tests/data/small_campaign.toml") + " --db " + db + " --threads 1");
+  const Run r = run_offrisk("run " + source_path("tests/data/refine_campaign.toml") + " --db " + db + " --threads 1");
   REQUIRE(r.status == 0);
   REQUIRE(count(db, "SELECT count(*) FROM outcome") == 6);
 }

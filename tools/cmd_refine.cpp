@@ -29,6 +29,7 @@
 #include "risk/refine.hpp"
 #include "risk/rounds.hpp"
 #include "tools/commands.hpp"
+#include "tools/mpi.hpp"
 #include "tools/run_loop.hpp"
 #include "tools/stored_campaign.hpp"
 
@@ -51,6 +52,7 @@ struct RefineFlags {
 std::string fmt_change(const std::optional<double>& r) { return r ? fmt::format("{:.3g}", *r) : std::string("-"); }
 
 void refine(const RefineFlags& o) {
+  if (mpi::distributed()) throw UsageError("refine: rounds run on one machine (its threads); start it without mpirun or srun");
   if (!std::filesystem::is_regular_file(o.store)) throw UsageError(fmt::format("{}: no such store", o.store));
   if (!(o.tolerance >= 0.0)) throw UsageError(fmt::format("--tolerance: must be >= 0 (got {})", o.tolerance));
   if (o.converged_rounds < 1)

@@ -2,15 +2,21 @@
 // (cli.md, campaign.md §3-4). The campaign is loaded and checked before the store is
 // touched, so a bad file creates no database. Results are committed one batch per
 // transaction; running again on the same store skips the stored keys. Ctrl-C finishes the
-// runs in flight, commits them and exits with status 3 (campaign incomplete).
+// runs in flight, commits them and exits with status 3 (campaign incomplete). Under MPI
+// (tools/mpi.hpp) rank 0 is the only writer and the launcher owns Ctrl-C: an interrupted
+// job keeps every committed block and is finished by running it again.
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <memory>
+#include <optional>
 #include <string>
+#include <thread>
 #include <unordered_set>
 #include <vector>
 
 #include <fmt/format.h>
+#include <tbb/global_control.h>
 
 #include "db/database.hpp"
 #include "db/refinement.hpp"
@@ -21,6 +27,7 @@
 #include "risk/refine.hpp"
 #include "scenarios/campaign_file.hpp"
 #include "tools/commands.hpp"
+#include "tools/mpi.hpp"
 #include "tools/run_loop.hpp"
 #include "tools/stored_campaign.hpp"
 
@@ -78,33 +85,73 @@ void write_campaign(db::Database& store, const scenarios::Campaign& c, const ris
   tx.commit();
 }
 
-void run_campaign(const RunOptions& o) {
-  // everything about the input is checked before the store is opened
-  const scenarios::Campaign c = scenarios::load_campaign(o.campaign);
-  const risk::Matrix m = risk::expand_matrix(c);
-  const std::string hash = input_hash(c);
-
-  db::Database store(o.db);
+// the Cases of m not yet in the store, in matrix order (a refined store holds more keys:
+// those are refine's)
+std::vector<std::size_t> open_store(const RunOptions& o, db::Database& store, const scenarios::Campaign& c,
+                                    const risk::Matrix& m, const std::string& hash) {
   db::migrate(store);
   {
-    db::Statement q(store, "SELECT input_hash FROM campaign LIMIT 1");
+    db::Statement q(store, "SELECT input_hash, engine_version FROM campaign LIMIT 1");
     if (q.step()) {
       const std::string stored = q.column_text(0);
       if (stored != hash) {
         throw UsageError(fmt::format("--db {}: the store holds another campaign (got inputs {}, expected {})", o.db,
                                      stored, hash));
       }
+      // another engine's Outcomes must not be mixed with this one's (its keys differ too)
+      const std::string engine = q.column_text(1);
+      if (engine != risk::kEngineModelVersion) {
+        throw UsageError(fmt::format("--db {}: the store was made by another engine (got {}, expected {}); run into a new store",
+                                     o.db, engine, risk::kEngineModelVersion));
+      }
     } else {
       q.reset();
       write_campaign(store, c, m, hash);
     }
   }
-
-  // the matrix's keys not stored yet (a refined store holds more: those are refine's)
   const std::unordered_set<std::string> stored = db::stored_keys(store);
   std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < m.cases.size(); ++i)
     if (!stored.count(risk::key_text(m.cases[i].key))) todo.push_back(i);
+  return todo;
+}
+
+// a rank > 0 of a distributed run: rank 0 says whether to go on and what is left to run
+void run_worker(const RunOptions& o, const scenarios::Campaign& c, const risk::Matrix& m) {
+  const long long status = mpi::broadcast(0);
+  if (status != 0) throw SilentExit(static_cast<int>(status));  // rank 0 reports why
+  std::vector<std::size_t> todo;
+  mpi::broadcast(todo);
+  const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  mpi::run_distributed(c, m, todo, o.batch, {});
+}
+
+void run_campaign(const RunOptions& o) {
+  // everything about the input is checked before the store is opened (on every rank)
+  const scenarios::Campaign c = scenarios::load_campaign(o.campaign);
+  const risk::Matrix m = risk::expand_matrix(c);
+  const std::string hash = input_hash(c);
+  const bool distributed = mpi::distributed();
+  if (distributed && mpi::rank() != 0) return run_worker(o, c, m);
+
+  std::optional<db::Database> opened;
+  std::vector<std::size_t> todo;
+  try {
+    opened.emplace(o.db);
+    todo = open_store(o, *opened, c, m, hash);
+  } catch (const UsageError&) {
+    if (distributed) mpi::broadcast(2);
+    throw;
+  } catch (...) {
+    if (distributed) mpi::broadcast(1);
+    throw;
+  }
+  if (distributed) {
+    mpi::broadcast(0);
+    mpi::broadcast(todo);
+  }
+  db::Database& store = *opened;
   const std::size_t done = m.cases.size() - todo.size();
 
   const RunStats r = run_into_store(store, c, m, todo, done, m.cases.size(), o.threads, o.batch);
@@ -117,11 +164,14 @@ void run_campaign(const RunOptions& o) {
     j.add("runs_done", static_cast<long long>(done + ran)).add("runs_total", static_cast<long long>(m.cases.size()))
         .add("runs_this_time", static_cast<long long>(ran)).add("runs_failed", static_cast<long long>(failed))
         .add("collisions", static_cast<long long>(collisions)).add("near_misses", static_cast<long long>(near_misses))
-        .add("wall_s", wall).add("complete", done + ran == m.cases.size());
+        .add("wall_s", wall).add("complete", done + ran == m.cases.size())
+        .add("ranks", static_cast<long long>(mpi::size()));
     std::printf("%s\n", j.str().c_str());
   } else {
-    std::printf("%s", fmt::format("{}: {}/{} runs stored ({} this time in {:.1f} s on {} threads), {} diverged or timed out\n",
-                                  o.db, done + ran, m.cases.size(), ran, wall, threads, failed).c_str());
+    const std::string where = distributed ? fmt::format("{} ranks x {} threads", mpi::size(), threads)
+                                          : fmt::format("{} threads", threads);
+    std::printf("%s", fmt::format("{}: {}/{} runs stored ({} this time in {:.1f} s on {}), {} diverged or timed out\n",
+                                  o.db, done + ran, m.cases.size(), ran, wall, where, failed).c_str());
   }
   if (done + ran < m.cases.size()) throw CampaignIncomplete("interrupted: the campaign is incomplete; run again to finish it");
 }

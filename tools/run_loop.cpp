@@ -6,6 +6,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <string>
 #include <thread>
 
 #include <tbb/global_control.h>
@@ -13,6 +14,7 @@
 
 #include "db/store.hpp"
 #include "risk/scheduler.hpp"
+#include "tools/mpi.hpp"
 
 namespace offrisk::tools {
 namespace {
@@ -30,12 +32,13 @@ RunStats run_into_store(db::Database& store, const scenarios::Campaign& c, const
   RunStats s;
   s.threads = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, s.threads);
-  std::signal(SIGINT, on_sigint);
+  const bool distributed = mpi::distributed();
+  if (!distributed) std::signal(SIGINT, on_sigint);  // under MPI the launcher owns Ctrl-C
   const bool tty = isatty(2);
   const auto start = std::chrono::steady_clock::now();
   auto last_report = start;
   std::vector<db::StoredOutcome> rows;
-  risk::run_cases(c, m, todo, batch, [&](std::vector<risk::CaseResult>& results) {
+  const auto sink = [&](std::vector<risk::CaseResult>& results) {
     rows.clear();
     for (risk::CaseResult& r : results) {
       const engine::RunStatus st = r.outcome.status;
@@ -51,12 +54,22 @@ RunStats run_into_store(db::Database& store, const scenarios::Campaign& c, const
     if (tty || std::chrono::duration<double>(now - last_report).count() >= 5.0 || s.ran == todo.size()) {
       const double rate = wall > 0.0 ? static_cast<double>(s.ran) / wall : 0.0;
       const double eta = rate > 0.0 ? static_cast<double>(todo.size() - s.ran) / rate : 0.0;
+      std::string bar;  // a live bar on a terminal; a plain line every few seconds in a log
+      if (tty) {
+        const std::size_t width = 30, filled = width * std::min(done_before + s.ran, total) / std::max<std::size_t>(total, 1);
+        bar = "\r[" + std::string(filled, '#') + std::string(width - filled, ' ') + "] ";
+      }
       std::fprintf(stderr, "%s%zu/%zu runs (%zu done before), %.1f runs/s, ETA %.0f s, %zu collisions, %zu near misses%s",
-                   tty ? "\r" : "", done_before + s.ran, total, done_before, rate, eta, s.collisions, s.near_misses,
+                   bar.c_str(), done_before + s.ran, total, done_before, rate, eta, s.collisions, s.near_misses,
                    tty ? "   " : "\n");
       last_report = now;
     }
-  }, [] { return g_interrupted.load(); });
+  };
+  if (distributed) {
+    mpi::run_distributed(c, m, todo, batch, sink);  // rank 0: the blocks the other ranks send
+  } else {
+    risk::run_cases(c, m, todo, batch, sink, [] { return g_interrupted.load(); });
+  }
   if (tty && !todo.empty()) std::fputc('\n', stderr);
   s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   s.interrupted = s.ran < todo.size();
