@@ -281,6 +281,12 @@ Proposal propose(const RefineTable& t, const RefineOptions& o) {
   std::sort(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) {
     return std::make_tuple(-a.priority, a.kind, a.cell, a.sub, a.node) < std::make_tuple(-b.priority, b.kind, b.cell, b.sub, b.node);
   });
+  // the smallest splits, while together they stay negligible
+  while (!all.empty() && p.neglected_probability + all.back().priority <= o.negligible_probability) {
+    p.neglected_probability += all.back().priority;
+    ++p.splits_neglected;
+    all.pop_back();
+  }
   std::map<std::size_t, int> cell_axis;                 // cell -> axis
   std::set<std::tuple<std::size_t, int, int>> pos_split;  // (cell, failure, position)
   std::int64_t spent = 0;

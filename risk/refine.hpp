@@ -34,9 +34,12 @@
 //     are the campaign's positions); which of them a cell runs is its *cut*: the nodes it
 //     has Cases at that no finer node of the same cell supersedes. A cell's children
 //     inherit its cut (after this round's position splits in it).
-//   - With a budget, splits are taken by priority (the probability they move: p_e × the
-//     differing classes' probability for a cell, p_e p_f p_k|f for a position) until it
-//     is spent.
+//   - A split's priority is the probability it can move: p_e × the differing classes'
+//     probability for a cell, p_e p_f p_k|f for a position. Splits whose priorities add up
+//     to no more than RefineOptions::negligible_probability are left out, smallest first
+//     (offrisk refine sets it to a tenth of the tolerance times P: deep position splits of
+//     a rare failure in a narrow sector then stop costing runs that cannot move P); with a
+//     budget, the rest are taken by priority until it is spent.
 // Exactness: children probabilities are exact halves (a power of two), so after any
 // number of rounds the leaf cells' p_e sum to what round 1 summed to, and per leaf cell
 // and failure the cut's p_k|f sum to 1, bit for bit up to the order of summation.
@@ -119,6 +122,9 @@ struct RefineOptions {
   int round = 2;                          ///< the round the proposal adds, >= 2
   bool near_miss_counts = true;           ///< a near miss counts as a collision
   std::optional<std::int64_t> max_cases;  ///< budget of new Cases; nullopt: no limit
+  /// Splits whose priorities (the probability each can move) add up to no more than this
+  /// are left out, smallest first [-]: together they cannot move P by more. 0: none.
+  double negligible_probability = 0.0;
   int max_depth = 16;                     ///< a cell or position this many splits deep is not split again
 };
 
@@ -136,6 +142,8 @@ struct Proposal {
   int cells_split = 0;                 ///< cells bisected
   int positions_split = 0;             ///< (cell, failure, position) bisections
   int splits_skipped = 0;              ///< splits found but left out by the budget or max_depth
+  int splits_neglected = 0;            ///< splits left out as negligible (RefineOptions::negligible_probability)
+  double neglected_probability = 0.0;  ///< the sum of their priorities [-]
 };
 
 /// Round 1 of a campaign: the cells of m (in order) with their boxes, the failures with

@@ -225,7 +225,7 @@ TEST_SUITE("risk/refine") {
     CHECK(total_weight == doctest::Approx(1.0).epsilon(1e-14));
   }
 
-  TEST_CASE("nothing is proposed when no neighbours differ, and a budget caps the new Cases") {
+  TEST_CASE("nothing is proposed when no neighbours differ, a budget caps the new Cases, negligible splits are left out") {
     RefineTable same = synthetic(0.01);
     run(same, [](const risk::RefineCell&, double) { return true; });
     CHECK(risk::propose(same, {}).cases.empty());
@@ -240,6 +240,19 @@ TEST_SUITE("risk/refine") {
     CHECK(some.cases.size() <= 8);
     CHECK(some.cases.size() > 0);
     CHECK(some.splits_skipped > 0);
+
+    // splits that together could move P by no more than the negligible probability are left out
+    risk::RefineOptions all_small;
+    all_small.negligible_probability = 1.0;
+    const risk::Proposal none = risk::propose(t, all_small);
+    CHECK(none.cases.empty());
+    CHECK(none.splits_neglected > 0);
+    risk::RefineOptions small;
+    small.negligible_probability = 0.5 * none.neglected_probability;
+    const risk::Proposal fewer = risk::propose(t, small);
+    CHECK(fewer.cases.size() < all.cases.size());
+    CHECK(fewer.cases.size() > 0);
+    CHECK(fewer.neglected_probability <= small.negligible_probability);
   }
 
   TEST_CASE("sectors round a full circle are neighbours across north") {

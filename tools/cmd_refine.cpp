@@ -8,8 +8,10 @@
 //
 // Stop rules, recorded on the last round: |ΔP| / P below --tolerance in
 // --converged-rounds rounds running (risk/rounds.hpp says why 2 by default), the run
-// budget spent, or no outcome changes between neighbours. Without --until-converged one
-// round is done (a round left unfinished by a kill counts as that round).
+// budget spent, no outcome changes between neighbours, or only negligible ones left
+// (splits that together could move P by at most --negligible-fraction × tolerance × P).
+// Without --until-converged one round is done (a round left unfinished by a kill counts
+// as that round).
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -40,6 +42,7 @@ struct RefineFlags {
   std::string store;
   double tolerance = 0.05;
   int converged_rounds = 2;
+  double negligible_fraction = 0.1;
   long long max_runs = -1;  // -1: no budget
   bool until_converged = false;
   unsigned threads = 0;
@@ -55,6 +58,8 @@ void refine(const RefineFlags& o) {
   if (mpi::distributed()) throw UsageError("refine: rounds run on one machine (its threads); start it without mpirun or srun");
   if (!std::filesystem::is_regular_file(o.store)) throw UsageError(fmt::format("{}: no such store", o.store));
   if (!(o.tolerance >= 0.0)) throw UsageError(fmt::format("--tolerance: must be >= 0 (got {})", o.tolerance));
+  if (!(o.negligible_fraction >= 0.0 && o.negligible_fraction <= 1.0))
+    throw UsageError(fmt::format("--negligible-fraction: must be in [0, 1] (got {})", o.negligible_fraction));
   if (o.converged_rounds < 1)
     throw UsageError(fmt::format("--converged-rounds: must be >= 1 (got {})", o.converged_rounds));
   if (o.max_runs < -1) throw UsageError(fmt::format("--max-runs: must be >= 0 (got {})", o.max_runs));
@@ -133,11 +138,16 @@ void refine(const RefineFlags& o) {
     ro.round = last + 1;
     ro.near_miss_counts = near_miss_counts;
     if (left) ro.max_cases = *left;
+    if (rounds.back().probability_per_approach)
+      ro.negligible_probability = o.negligible_fraction * o.tolerance * *rounds.back().probability_per_approach;
     const risk::Proposal p = risk::propose(s.table, ro);
     if (p.cases.empty()) {
       stop_rule = p.splits_skipped > 0 && left ? fmt::format("run budget of {} spent", o.max_runs)
                   : p.splits_skipped > 0      ? std::string("every change is at the maximum refinement depth")
-                                              : std::string("no outcome changes between neighbours");
+                  : p.splits_neglected > 0
+                      ? fmt::format("the {} remaining splits could move P by {:.3g} at most (negligible)",
+                                    p.splits_neglected, p.neglected_probability)
+                      : std::string("no outcome changes between neighbours");
       break;
     }
     risk::RefineTable next = s.table;
@@ -151,8 +161,8 @@ void refine(const RefineFlags& o) {
         throw std::runtime_error(fmt::format("round {}: a new case has the stored key {}", ro.round, keys.back()));
     }
     db::insert_round_proposal(store, id, ro.round, s.table, p, keys);
-    std::fprintf(stderr, "round %d: %d cells and %d positions bisected, %zu new runs\n", ro.round, p.cells_split,
-                 p.positions_split, p.cases.size());
+    std::fprintf(stderr, "round %d: %d cells and %d positions bisected, %zu new runs (%d negligible splits left out)\n",
+                 ro.round, p.cells_split, p.positions_split, p.cases.size(), p.splits_neglected);
   }
 
   // the stop rule on the last round, and the summary
@@ -205,6 +215,9 @@ void register_refine(CLI::App& app) {
   cmd->add_option("--tolerance", o->tolerance, "Stop when |dP| / P of a round falls below this (default 0.05)");
   cmd->add_option("--converged-rounds", o->converged_rounds,
                   "Rounds in a row whose |dP| / P must be below the tolerance (default 2; 1: the plain rule)");
+  cmd->add_option("--negligible-fraction", o->negligible_fraction,
+                  "Leave out the smallest splits while together they could move P by at most this fraction of "
+                  "tolerance x P (default 0.1; 0: split everything that differs)");
   cmd->add_option("--max-runs", o->max_runs, "At most this many new Cases in this call (a round left unfinished is finished first)");
   cmd->add_flag("--until-converged", o->until_converged, "Repeat rounds until a stop rule holds (default: one round)");
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)");
