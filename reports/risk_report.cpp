@@ -65,7 +65,7 @@ void histogram_text(std::string& out, const char* title, const std::vector<risk:
 
 }  // namespace
 
-std::string risk_json(const risk::RiskResult& r) {
+std::string risk_json(const risk::RiskResult& r, const std::vector<risk::RoundRecord>& rounds) {
   JsonObject contributions;
   contributions.add_raw("by_failure", contributions_json(r.by_failure))
       .add_raw("by_position", contributions_json(r.by_position))
@@ -88,6 +88,17 @@ std::string risk_json(const risk::RiskResult& r) {
   for (const risk::ExceedancePoint& e : r.energy_exceedance)
     exceedance.push_back(JsonObject().add("energy_J", e.energy_J).add("probability", e.probability).str());
 
+  std::vector<std::string> by_round;
+  for (const risk::RoundRecord& x : rounds) {
+    JsonObject o;
+    o.add("round", x.round).add("cases_added", static_cast<long long>(x.cases_added))
+        .add("probability_per_approach", x.probability_per_approach).add("relative_change", x.relative_change)
+        .add("unassessed_probability", x.unassessed_probability);
+    if (x.stop_rule) o.add("stop_rule", std::string_view(*x.stop_rule));
+    else o.add_raw("stop_rule", "null");
+    by_round.push_back(o.str());
+  }
+
   JsonObject j;
   j.add("probability_per_approach", r.probability_per_approach)
       .add("frequency_per_year", r.frequency_per_year)
@@ -103,11 +114,12 @@ std::string risk_json(const risk::RiskResult& r) {
       .add_raw("contributions", contributions.str())
       .add_raw("sensitivities", sensitivities.str())
       .add_raw("histogram", histogram.str())
-      .add_raw("energy_exceedance", json_array(exceedance));
+      .add_raw("energy_exceedance", json_array(exceedance))
+      .add_raw("rounds", json_array(by_round));
   return j.str();
 }
 
-std::string risk_text(const risk::RiskResult& r) {
+std::string risk_text(const risk::RiskResult& r, const std::vector<risk::RoundRecord>& rounds) {
   std::string out;
   out += fmt::format("collision probability per approach  {:>12.6g}   ({})\n", r.probability_per_approach,
                      r.near_miss_counts ? fmt::format("collisions {:.6g} + near misses {:.6g}, counted as collisions",
@@ -151,6 +163,13 @@ std::string risk_text(const risk::RiskResult& r) {
       out += fmt::format("  {:>12.6g} {:>14.6g}\n", e[k].energy_J / 1e6, e[k].probability);
     }
     if (rows < e.size()) out += fmt::format("  ({} of {} points; --json has all)\n", rows, e.size());
+  }
+  if (!rounds.empty()) {
+    out += "\nP by refinement round\n  round   cases added  P per approach [-]   |dP|/P   stop rule\n";
+    const auto opt = [](const std::optional<double>& v) { return v ? fmt::format("{:.6g}", *v) : std::string("-"); };
+    for (const risk::RoundRecord& x : rounds)
+      out += fmt::format("  {:>5}  {:>12}  {:>18}  {:>8}   {}\n", x.round, x.cases_added, opt(x.probability_per_approach),
+                         opt(x.relative_change), x.stop_rule ? *x.stop_rule : "");
   }
   return out;
 }

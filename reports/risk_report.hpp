@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "risk/query.hpp"
+#include "risk/rounds.hpp"
 #include "risk/what_if.hpp"
 
 namespace offrisk::reports {
@@ -18,15 +19,18 @@ namespace offrisk::reports {
 ///                   by_current_sector: [{label, probability, fraction}]},
 ///   sensitivities: {TYPE: {p, dP_dp, elasticity}} (RiskTable order),
 ///   histogram: {bin_width_mps, normal_speed, total_speed: [{lower_mps, upper_mps, probability}]},
-///   energy_exceedance: [{energy_J, probability}] (energies increasing).
+///   energy_exceedance: [{energy_J, probability}] (energies increasing),
+///   rounds: [{round, cases_added, probability_per_approach, relative_change,
+///             unassessed_probability, stop_rule}] (P by refinement round; null: not known).
 /// Probabilities are per approach and dimensionless; numbers in shortest round-trip form.
-std::string risk_json(const risk::RiskResult& r);
+std::string risk_json(const risk::RiskResult& r, const std::vector<risk::RoundRecord>& rounds = {});
 
 /// The terminal summary: P per approach and per year with the unassessed mass beside it,
 /// the contributions, the sensitivities, both histograms as text bars (up to the last
-/// non-empty bin) and the energy exceedance curve (at most 12 of its points).
+/// non-empty bin), the energy exceedance curve (at most 12 of its points) and P by
+/// refinement round (when there are rounds).
 /// Numbers with 6 significant digits.
-std::string risk_text(const risk::RiskResult& r);
+std::string risk_text(const risk::RiskResult& r, const std::vector<risk::RoundRecord>& rounds = {});
 
 /// A sweep as one JSON object: {"sweep": PATH, "points": [{value, probability_per_approach,
 /// frequency_per_year, unassessed_probability}]}.

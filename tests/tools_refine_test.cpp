@@ -132,6 +132,14 @@ TEST_SUITE("tools/refine") {
     CHECK(count(db.path, "SELECT count(*) FROM outcome WHERE status = 'collision'") >= 1);  // not run again
     CHECK(count(db.path, "SELECT cases_added FROM round WHERE round = 2") == static_cast<std::int64_t>(added));
     CHECK(count(db.path, "SELECT count(*) FROM round WHERE probability_per_approach IS NULL") == 0);
+    // the query shows P by round, as JSON and as a table
+    const Run q = run_offrisk("query " + db.path + " --json");
+    REQUIRE(q.status == 0);
+    CHECK(contains(q.out, "\"rounds\": [{\"round\": 1, \"cases_added\": "));
+    CHECK(contains(q.out, "{\"round\": 2, \"cases_added\": " + std::to_string(added)));
+    const Run text = run_offrisk("query " + db.path);
+    REQUIRE(text.status == 0);
+    CHECK(contains(text.out, "P by refinement round"));
 
     // as if killed before the last batch of round 2 committed
     exec(db.path,

@@ -15,6 +15,7 @@
 
 #include <fmt/format.h>
 
+#include "db/refinement.hpp"
 #include "db/risk_reader.hpp"
 #include "db/schema.hpp"
 #include "reports/risk_report.hpp"
@@ -72,6 +73,8 @@ void run_query(const QueryCommandOptions& o) {
 
   const Stopwatch read;
   risk::RiskTable table = o.campaign_id ? db::read_risk_table(*store, *o.campaign_id) : db::read_risk_table(*store);
+  const std::vector<risk::RoundRecord> rounds =
+      db::read_rounds(*store, o.campaign_id ? *o.campaign_id : db::campaign_ids(*store).front());
   const std::string read_time = read.text();
 
   const risk::QueryOptions q{o.near_miss_counts == "yes"};
@@ -86,7 +89,7 @@ void run_query(const QueryCommandOptions& o) {
     } else {
       risk::apply_overrides(table, overrides, what_if);
       const risk::RiskResult r = risk::evaluate(table, q);
-      out = o.json ? reports::risk_json(r) + "\n" : reports::risk_text(r);
+      out = o.json ? reports::risk_json(r, rounds) + "\n" : reports::risk_text(r, rounds);
     }
   } catch (const risk::OverrideError& e) {
     throw UsageError(fmt::format("{} {}", sweep ? "--sweep/--set" : "--set", e.what()));
