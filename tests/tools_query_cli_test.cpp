@@ -18,39 +18,12 @@
 #include "db/database.hpp"
 #include "db/schema.hpp"
 #include "tests/paper_store.hpp"
+#include "tests/cli_run.hpp"
 #include "tests/temp_file.hpp"
 
-using offrisk::testing::TempFile;
+using namespace offrisk::testing;
 
 namespace {
-
-struct Run {
-  int status;
-  std::string out, err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-Run run_offrisk(const std::string& args) {
-  const TempFile out("cli_out"), err("cli_err");
-  const std::string cmd = std::string(OFFRISK_BINARY) + " " + args + " >" + out.path + " 2>" + err.path;
-  const int raw = std::system(cmd.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out.path), slurp(err.path)};
-}
-
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
-
-// the number after "key": (its first occurrence)
-double json_value(const std::string& json, const std::string& key) {
-  const std::size_t at = json.find("\"" + key + "\": ");
-  REQUIRE(at != std::string::npos);
-  return std::stod(json.substr(at + key.size() + 4));
-}
 
 // the paper campaign as a store file (the connection closed again)
 struct PaperStoreFile {

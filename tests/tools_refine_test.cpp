@@ -16,41 +16,13 @@
 
 #include "db/database.hpp"
 #include "tests/support.hpp"
+#include "tests/cli_run.hpp"
 #include "tests/temp_file.hpp"
 
 using offrisk::testing::source_path;
-using offrisk::testing::TempFile;
+using namespace offrisk::testing;
 
 namespace {
-
-struct Run {
-  int status;
-  std::string out, err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// the binary with args, its output in temporary files (as tests/tools_cli_test.cpp does)
-Run run_offrisk(const std::string& args) {
-  const TempFile out("refine_out"), err("refine_err");
-  const std::string cmd = std::string(OFFRISK_BINARY) + " " + args + " >" + out.path + " 2>" + err.path;
-  const int raw = std::system(cmd.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out.path), slurp(err.path)};
-}
-
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
-
-// the number after "key": in a JSON object (the first occurrence)
-double json_value(const std::string& json, const std::string& key) {
-  const std::size_t at = json.find("\"" + key + "\": ");
-  REQUIRE(at != std::string::npos);
-  return std::stod(json.substr(at + key.size() + 4));
-}
 
 std::set<std::string> keys(const std::string& db, const std::string& where = "") {
   offrisk::db::Database store(db);

@@ -12,32 +12,12 @@
 #include <sys/wait.h>
 
 #include "tests/report_store.hpp"
+#include "tests/cli_run.hpp"
 #include "tests/temp_file.hpp"
 
-using offrisk::testing::TempFile;
+using namespace offrisk::testing;
 
 namespace {
-
-struct Run {
-  int status;
-  std::string out, err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-Run run_offrisk(const std::string& args) {
-  const TempFile out("report_out"), err("report_err");
-  const std::string cmd = std::string(OFFRISK_BINARY) + " " + args + " >" + out.path + " 2>" + err.path;
-  const int raw = std::system(cmd.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out.path), slurp(err.path)};
-}
-
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 }  // namespace
 
