@@ -44,10 +44,12 @@ Matrix expand_matrix(const scenarios::Campaign& c) {
   }
   m.failure_types = static_cast<int>(c.failures.size());
   for (const scenarios::CampaignFailure& f : c.failures) m.positions = std::max(m.positions, static_cast<int>(f.at_distance.size()));
+  double no_failure = 1.0;  // the reference run stands for "no failure happens" (risk/query.hpp)
+  for (const scenarios::CampaignFailure& f : c.failures) no_failure -= f.probability;
   for (std::size_t e = 0; e < m.cells.size(); ++e) {
     RunCase ref;
     ref.cell = static_cast<int>(e);
-    ref.weight = m.cells[e].probability;
+    ref.weight = m.cells[e].probability * no_failure;
     ref.key = case_key(c, make_case(c, m.cells[e], ref));
     m.cases.push_back(ref);
     ++m.reference_runs;

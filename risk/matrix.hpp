@@ -33,7 +33,7 @@ struct RunCase {
   engine::FailureType failure = engine::FailureType::kNone;  ///< kNone: the reference run
   int position = -1;                     ///< index into the failure's positions; -1 for the reference
   double at_distance = 0.0;              ///< [m]
-  double weight = 0.0;                   ///< p_e p_f p_k|f (reference: p_e) [-]
+  double weight = 0.0;                   ///< p_e p_f p_k|f (reference: p_e (1 − Σ p_f), as risk/query.hpp weighs it) [-]
 };
 
 struct Matrix {

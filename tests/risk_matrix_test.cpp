@@ -28,13 +28,15 @@ TEST_SUITE("risk/matrix") {
     double cells = 0.0;
     for (const auto& e : m.cells) cells += e.probability;
     CHECK(cells == doctest::Approx(1.0).epsilon(1e-12));
-    double failure_weight = 0.0, failure_probability = 0.0;
+    double failure_weight = 0.0, failure_probability = 0.0, all = 0.0;
     for (const auto& f : c.failures) failure_probability += f.probability;
     for (const auto& rc : m.cases) {
       if (rc.failure != engine::FailureType::kNone) failure_weight += rc.weight;
+      all += rc.weight;
       CHECK(rc.weight <= m.cells[static_cast<std::size_t>(rc.cell)].probability);
     }
     CHECK(failure_weight == doctest::Approx(failure_probability).epsilon(1e-12));
+    CHECK(all == doctest::Approx(1.0).epsilon(1e-12));  // the reference runs carry 1 - sum p_f
   }
 
   TEST_CASE("case keys are unique, stable across loads, and follow the physics") {
