@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <tuple>
@@ -11,6 +12,8 @@
 #include <sqlite3.h>
 
 #include <fmt/format.h>
+
+#include "db/key_index.hpp"
 
 namespace offrisk::db {
 
@@ -141,30 +144,35 @@ std::int32_t cell_index(const risk::RiskTable& t, std::int64_t cell_id, std::int
   return last;
 }
 
-void read_cases(Database& db, std::int64_t campaign_id, risk::RiskTable& t) {
+// The Cases of the campaign, in rowid order; keys[i] is the key of t.cases[i].
+void read_run_cases(Database& db, std::int64_t campaign_id, risk::RiskTable& t, std::vector<std::uint64_t>& keys) {
   {
     Statement count(db, "SELECT count(*) FROM run_case WHERE campaign_id = ?1");
     count.bind(1, campaign_id);
     count.step();
     t.cases.reserve(static_cast<std::size_t>(count.column_int64(0)));
+    keys.reserve(t.cases.capacity());
   }
   // NOT INDEXED: a scan of run_case in rowid order needs no sort (a file normally holds one
   // campaign, so the index on campaign_id would select nearly every row anyway)
   Statement st(db,
-               "SELECT c.cell_id, c.failure, c.position_index, o.status, o.impact_speed_mps, "
-               "o.impact_normal_speed_mps, o.impact_energy_J, o.near_miss_speed_mps, o.near_miss_normal_speed_mps, "
-               "o.near_miss_energy_J FROM run_case AS c NOT INDEXED LEFT JOIN outcome AS o ON o.case_key = c.case_key "
-               "WHERE c.campaign_id = ?1 ORDER BY c.rowid");
+               "SELECT case_key, cell_id, failure, position_index FROM run_case NOT INDEXED "
+               "WHERE campaign_id = ?1 ORDER BY rowid");
   st.bind(1, campaign_id);
   std::int32_t last_cell = 0;
   std::string last_failure = "none";
   std::int32_t last_failure_index = -1;
   while (st.step()) {
-    risk::RiskCase c;
-    c.cell = cell_index(t, st.column_int64(0), last_cell);
+    const std::string_view key = st.column_text_view(0);
+    const auto value = case_key_value(key);
+    if (!value)
+      throw DbError(fmt::format("run_case key '{}' is not 16 lower-case hex digits -- in: run_case.case_key", key));
+    keys.push_back(*value);
 
+    risk::RiskCase c;
+    c.cell = cell_index(t, st.column_int64(1), last_cell);
     // the failure by name, the previous row's answer reused (rows come failure by failure)
-    const std::string_view failure = st.column_text_view(1);
+    const std::string_view failure = st.column_text_view(2);
     if (failure != last_failure) {
       last_failure_index = -1;
       if (failure != "none") {
@@ -177,8 +185,8 @@ void read_cases(Database& db, std::int64_t campaign_id, risk::RiskTable& t) {
       last_failure = failure;
     }
     c.failure = last_failure_index;
-    if (c.failure >= 0 && !st.column_is_null(2)) {
-      const std::int64_t k = st.column_int64(2);
+    if (c.failure >= 0 && !st.column_is_null(3)) {
+      const std::int64_t k = st.column_int64(3);
       const auto& f = t.failures[static_cast<std::size_t>(c.failure)];
       if (k < 0 || static_cast<std::size_t>(k) >= f.position_probability.size())
         throw DbError(fmt::format("run_case of failure '{}' at position {} that failure_position lacks -- in: "
@@ -186,26 +194,77 @@ void read_cases(Database& db, std::int64_t campaign_id, risk::RiskTable& t) {
                                   failure, k));
       c.position = static_cast<std::int32_t>(k);
     }
-
-    // the outcome; the contact columns only where there is a contact (few rows)
-    const std::string_view status = st.column_text_view(3);
-    c.has_outcome = !status.empty();
-    if (c.has_outcome) {
-      c.status = status_from_name(status);
-      if (c.status == RunStatus::kCollision || c.status == RunStatus::kNearMiss) {
-        c.impact_speed_mps = real_or_nan(st, 4);
-        c.impact_normal_speed_mps = real_or_nan(st, 5);
-        c.impact_energy_J = real_or_nan(st, 6);
-        c.near_miss_speed_mps = real_or_nan(st, 7);
-        c.near_miss_normal_speed_mps = real_or_nan(st, 8);
-        c.near_miss_energy_J = real_or_nan(st, 9);
-      } else {
-        c.impact_speed_mps = c.impact_normal_speed_mps = c.impact_energy_J = kNaN;
-        c.near_miss_speed_mps = c.near_miss_normal_speed_mps = c.near_miss_energy_J = kNaN;
-      }
-    }
     t.cases.push_back(c);
   }
+}
+
+// An outcome row waiting for the key index (read_outcomes).
+struct PendingOutcome {
+  std::uint64_t key;
+  RunStatus status;
+  risk::RiskContact contact;
+};
+
+void set_outcome(risk::RiskTable& t, risk::RiskCase& c, RunStatus status, const risk::RiskContact& contact) {
+  c.has_outcome = true;
+  c.status = status;
+  if (status == RunStatus::kCollision || status == RunStatus::kNearMiss) risk::set_contact(t, c, contact);
+}
+
+// The outcomes of those Cases. Two table scans and a join here rather than SQLite's join:
+// SQLite probes outcome's key index and then the table per Case, which cost 0.7 s of the
+// 1.05 s a 1 000 000-Case store took; the two scans take 0.4 s (tests/bench). The writer
+// stores outcomes in the order of their Cases (a batch in matrix order), so each outcome is
+// first tried against the Case after the previous one's; the others (an MPI run's blocks,
+// an edited file) wait in batches for the key index (key_index.hpp), built at the first
+// of them. An outcome of no Case of this campaign (another campaign of the file) is
+// skipped.
+void read_outcomes(Database& db, risk::RiskTable& t, const std::vector<std::uint64_t>& keys) {
+  Statement st(db,
+               "SELECT case_key, status, impact_speed_mps, impact_normal_speed_mps, impact_energy_J, "
+               "near_miss_speed_mps, near_miss_normal_speed_mps, near_miss_energy_J FROM outcome NOT INDEXED "
+               "ORDER BY rowid");
+  constexpr std::size_t kBatch = 256;
+  std::unique_ptr<KeyIndex> index;
+  std::vector<PendingOutcome> pending;
+  pending.reserve(kBatch);
+  std::vector<std::uint64_t> pending_keys(kBatch);
+  std::vector<std::int64_t> found(kBatch);
+  std::size_t next = 0;  // the Case the next outcome is tried against
+  const auto flush = [&] {
+    if (pending.empty()) return;
+    if (!index) index = std::make_unique<KeyIndex>(keys);
+    const std::size_t n = pending.size();
+    for (std::size_t j = 0; j < n; ++j) pending_keys[j] = pending[j].key;
+    index->find(pending_keys.data(), n, found.data());
+    for (std::size_t j = 0; j < n; ++j) {
+      if (found[j] < 0) continue;
+      const auto i = static_cast<std::size_t>(found[j]);
+      set_outcome(t, t.cases[i], pending[j].status, pending[j].contact);
+      next = i + 1;
+    }
+    pending.clear();
+  };
+  while (st.step()) {
+    const auto key = case_key_value(st.column_text_view(0));
+    if (!key) continue;  // outcome.case_key references run_case: no Case has this key
+    const RunStatus status = status_from_name(st.column_text_view(1));
+    // the contact columns only where there is a contact (few rows)
+    risk::RiskContact contact;
+    if (status == RunStatus::kCollision)
+      contact = {real_or_nan(st, 2), real_or_nan(st, 3), real_or_nan(st, 4)};
+    else if (status == RunStatus::kNearMiss)
+      contact = {real_or_nan(st, 5), real_or_nan(st, 6), real_or_nan(st, 7)};
+
+    if (pending.empty() && next < keys.size() && keys[next] == *key) {
+      set_outcome(t, t.cases[next], status, contact);
+      ++next;
+      continue;
+    }
+    pending.push_back({*key, status, contact});
+    if (pending.size() == kBatch) flush();
+  }
+  flush();
 }
 
 // One read transaction over the whole read, so that a campaign being written meanwhile is
@@ -248,7 +307,9 @@ risk::RiskTable read_risk_table(Database& db, std::int64_t campaign_id) {
   read_cells(db, campaign_id, t);
   PositionParents parents;
   read_failures(db, campaign_id, t, parents);
-  read_cases(db, campaign_id, t);
+  std::vector<std::uint64_t> keys;
+  read_run_cases(db, campaign_id, t, keys);
+  read_outcomes(db, t, keys);
   drop_superseded(t, parents);
   for (std::size_t f = 0; f < t.failures.size(); ++f) {
     t.failures[f].position_parent = parents[f];

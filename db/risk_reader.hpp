@@ -10,15 +10,16 @@
 //     parent_cell_id" (the cells of P are the leaves, campaign.md §6);
 //   - the failure types in the order they were stored (rowid), with their positions in
 //     position_index order (a gap in the indices is a position of probability 0 at NaN m);
-//   - every run_case in the order it was stored (rowid), LEFT JOINed with its outcome: a
-//     Case without an outcome row is has_outcome = false (unassessed). Left out: a Case at
+//   - every run_case in the order it was stored (rowid), with its outcome (matched by
+//     case_key): a Case without an outcome row is has_outcome = false (unassessed). Left out: a Case at
 //     a position its cell refines (schema v2: the cell also has Cases at that position's
 //     children, failure_position.parent_position_index), whose probability its children
 //     carry (risk/refine.hpp) — the Cases read are those of the view leaf_case, plus the
-//     Cases of non-leaf cells. Of the outcome only
-//     the status and, for a collision or a near miss, the impact and near-miss speeds and
-//     energies are read; they are NaN for the other statuses and where the store has NULL.
-// Three prepared statements and one pass over run_case; no per-Case query.
+//     Cases of non-leaf cells. Of the outcome only the status is read and, as the Case's
+//     RiskContact, of a collision its impact_* speeds and energy, of a near miss its
+//     near_miss_* ones (NaN where the store has NULL).
+// One pass over run_case and one over outcome, each in rowid order and joined here (no
+// per-Case query, no SQLite join: see read_outcomes in the .cpp for the figures).
 //
 // Errors: DbError on any SQLite failure, on a name the program does not know (failure
 // type, status), and on a Case that refers to a cell, failure type or position the tables

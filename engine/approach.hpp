@@ -26,6 +26,7 @@
 // miss, the first contact with the outline a collision (the run ends there).
 #pragma once
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -40,7 +41,7 @@
 
 namespace offrisk::engine {
 
-enum class RunStatus { kConnected, kAbortedClear, kNearMiss, kCollision, kDiverged, kTimeout };
+enum class RunStatus : std::uint8_t { kConnected, kAbortedClear, kNearMiss, kCollision, kDiverged, kTimeout };
 /// The status names of physics.md §7 ("connected", "aborted_clear", ...).
 const char* status_name(RunStatus s) noexcept;
 

@@ -180,12 +180,12 @@ RiskResult evaluate(const RiskTable& t, const QueryOptions& o) {
       reference_indicator += e.probability;
 
     // the speeds and energy of the contact that counted
-    const double normal = collision ? c.impact_normal_speed_mps : c.near_miss_normal_speed_mps;
-    const double total = collision ? c.impact_speed_mps : c.near_miss_speed_mps;
-    const double energy = collision ? c.impact_energy_J : c.near_miss_energy_J;
-    if (!std::isnan(normal)) normal_bins[histogram_bin(normal)] += w;
-    if (!std::isnan(total)) total_bins[histogram_bin(total)] += w;
-    if (std::isfinite(energy)) energies.emplace_back(energy, w);
+    if (c.contact < 0) continue;
+    OFFRISK_DEMAND(static_cast<std::size_t>(c.contact) < t.contacts.size());
+    const RiskContact& k = t.contacts[static_cast<std::size_t>(c.contact)];
+    if (!std::isnan(k.normal_speed_mps)) normal_bins[histogram_bin(k.normal_speed_mps)] += w;
+    if (!std::isnan(k.speed_mps)) total_bins[histogram_bin(k.speed_mps)] += w;
+    if (std::isfinite(k.energy_J)) energies.emplace_back(k.energy_J, w);
   }
 
   r.probability_per_approach = p;

@@ -32,8 +32,9 @@
 // Collision-velocity histograms (the source paper's Figure 13): the weight of the counted
 // Cases binned by impact speed, normal component and total, bins of 0.1 m/s from 0 to
 // 3 m/s (bin k holds k/10 <= v < (k+1)/10, with the edges exactly as reported); a speed
-// ≥ 3 m/s goes into the last bin, a negative one into the first; a NaN speed is not binned
-// (so the bins sum to P when every counted Case has its speeds). A counted near miss
+// ≥ 3 m/s goes into the last bin, a negative one into the first; a NaN speed, or a Case
+// without a RiskContact, is not binned (so the bins sum to P when every counted Case has
+// its speeds). A counted near miss
 // enters with the speed of its first entry into the domain. Impact-energy exceedance:
 // P(E ≥ e) at every distinct stored (finite) energy of the counted Cases, energies
 // increasing, probabilities decreasing.
@@ -42,6 +43,7 @@
 // every run. Cost: one pass over the Cases plus a sort of the counted Cases' energies.
 #pragma once
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -70,15 +72,26 @@ struct RiskFailure {
   std::vector<std::int32_t> position_parent{};
 };
 
-/// One Case with its stored outcome.
+/// The contact that bins a counted Case (the velocity histograms, the energy curve): of a
+/// collision its first contact with the facility (outcome.impact_*), of a near miss its
+/// entry into the domain (outcome.near_miss_*). NaN: not stored.
+struct RiskContact {
+  double speed_mps = std::numeric_limits<double>::quiet_NaN();         ///< total speed [m/s]
+  double normal_speed_mps = std::numeric_limits<double>::quiet_NaN();  ///< its component into the facility [m/s]
+  double energy_J = std::numeric_limits<double>::quiet_NaN();          ///< 1/2 (m + a) v_n^2 [J]
+};
+
+/// One Case with its stored outcome. 20 bytes, the contact kept apart because only
+/// collisions and near misses have one: the first touch of a table's memory is a cost of
+/// its own (a 1 000 000-Case table of the 72-byte layout with six doubles inline cost
+/// 0.2 s of page faults to fill on this project's VM, db/risk_reader.cpp).
 struct RiskCase {
   std::int32_t cell = 0;        ///< index into RiskTable::cells
   std::int32_t failure = -1;    ///< index into RiskTable::failures; -1: the reference run
   std::int32_t position = -1;   ///< index into that failure's positions; -1: the reference run, or a failure without positions
-  bool has_outcome = false;     ///< false: not run yet (unassessed)
+  std::int32_t contact = -1;    ///< index into RiskTable::contacts; -1: none
   engine::RunStatus status = engine::RunStatus::kTimeout;
-  double impact_speed_mps = 0.0, impact_normal_speed_mps = 0.0, impact_energy_J = 0.0;          ///< collisions
-  double near_miss_speed_mps = 0.0, near_miss_normal_speed_mps = 0.0, near_miss_energy_J = 0.0; ///< near misses
+  bool has_outcome = false;     ///< false: not run yet (unassessed)
 };
 
 /// Everything the risk numbers need, in memory.
@@ -87,7 +100,14 @@ struct RiskTable {
   std::vector<RiskCell> cells;
   std::vector<RiskFailure> failures;
   std::vector<RiskCase> cases;
+  std::vector<RiskContact> contacts;  ///< of the collisions and near misses (RiskCase::contact)
 };
+
+/// Stores k in t.contacts and points c at it.
+inline void set_contact(RiskTable& t, RiskCase& c, const RiskContact& k) {
+  c.contact = static_cast<std::int32_t>(t.contacts.size());
+  t.contacts.push_back(k);
+}
 
 struct QueryOptions {
   bool near_miss_counts = true;  ///< count near misses as collisions (the source paper's rule)

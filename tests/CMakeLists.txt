@@ -70,6 +70,7 @@ offrisk_test(offrisk_allocation_tests engine_no_allocation_test.cpp)
 
 # the SQLite store: temporary files under /tmp, removed at the end of each test
 offrisk_test(offrisk_db_tests
+  db_key_index_test.cpp
   db_refinement_test.cpp
   db_risk_reader_test.cpp
   db_store_test.cpp

@@ -44,17 +44,21 @@ struct PaperStore {
   TempFile file;
   db::Database db;
   std::int64_t campaign_id = 0;
-  explicit PaperStore(const char* stem) : file(stem), db(file.path) {
+  explicit PaperStore(const char* stem, bool outcomes_reversed = false) : file(stem), db(file.path) {
     db::migrate(db);
-    campaign_id = offrisk::testing::write_paper_store(db);
+    campaign_id = offrisk::testing::write_paper_store(db, outcomes_reversed);
   }
 };
 
 }  // namespace
 
 TEST_SUITE("db/risk_reader") {
-  TEST_CASE("a store reads back as the table it was written from") {
-    PaperStore s("reader_table");
+  TEST_CASE("a store reads back as the table it was written from, whatever the order of its outcome rows") {
+    bool reversed = false;
+    SUBCASE("outcomes in the order of their Cases, as the campaign writer stores them") { reversed = false; }
+    SUBCASE("outcomes in the reverse order") { reversed = true; }
+    CAPTURE(reversed);
+    PaperStore s("reader_table", reversed);
     const risk::RiskTable t = db::read_risk_table(s.db);
     const risk::RiskTable want = offrisk::testing::paper_table();
     CHECK(t.approaches_per_year == want.approaches_per_year);
@@ -82,13 +86,15 @@ TEST_SUITE("db/risk_reader") {
       CHECK(a.has_outcome == b.has_outcome);
       if (!b.has_outcome) continue;
       CHECK(a.status == b.status);
-      // bit-exact as written, NaN where the store holds NULL (no such contact)
-      CHECK(same(a.impact_speed_mps, b.impact_speed_mps));
-      CHECK(same(a.impact_normal_speed_mps, b.impact_normal_speed_mps));
-      CHECK(same(a.impact_energy_J, b.impact_energy_J));
-      CHECK(same(a.near_miss_speed_mps, b.near_miss_speed_mps));
-      CHECK(same(a.near_miss_normal_speed_mps, b.near_miss_normal_speed_mps));
-      CHECK(same(a.near_miss_energy_J, b.near_miss_energy_J));
+      // the contact that counts, bit-exact as written: a collision's impact, not the domain
+      // entry before it that the store also holds
+      REQUIRE((a.contact >= 0) == (b.contact >= 0));
+      if (b.contact < 0) continue;
+      const risk::RiskContact &ka = t.contacts[static_cast<std::size_t>(a.contact)],
+                              &kb = want.contacts[static_cast<std::size_t>(b.contact)];
+      CHECK(same(ka.speed_mps, kb.speed_mps));
+      CHECK(same(ka.normal_speed_mps, kb.normal_speed_mps));
+      CHECK(same(ka.energy_J, kb.energy_J));
     }
   }
 

@@ -39,7 +39,7 @@
 //   P = 0.0115; reference term 0; engine 0.0075, tug 0.004
 //   ∂P/∂p_f: engine 0.6 · 0.75 + 0.4 · 0.75 = 0.75; tug 0.4 · 0.5 = 0.2
 #pragma once
-#include <limits>
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <vector>
@@ -100,30 +100,18 @@ inline risk::RiskTable paper_table() {
     c.position = p.position;
     c.has_outcome = p.status.has_value();
     if (p.status) c.status = *p.status;
-    // no contact: NaN, as a store reads its NULLs back
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    c.impact_normal_speed_mps = c.impact_speed_mps = c.impact_energy_J = nan;
-    c.near_miss_normal_speed_mps = c.near_miss_speed_mps = c.near_miss_energy_J = nan;
-    if (c.status == engine::RunStatus::kCollision) {
-      c.impact_normal_speed_mps = p.normal_mps;
-      c.impact_speed_mps = p.total_mps;
-      c.impact_energy_J = p.energy_J;
-      c.near_miss_normal_speed_mps = 1.01;  // the domain entry before the contact: not binned
-      c.near_miss_speed_mps = 1.02;
-      c.near_miss_energy_J = 3.0;
-    } else if (c.status == engine::RunStatus::kNearMiss) {
-      c.near_miss_normal_speed_mps = p.normal_mps;
-      c.near_miss_speed_mps = p.total_mps;
-      c.near_miss_energy_J = p.energy_J;
-    }
+    // the contact that counts (a collision's domain entry before it is in the store, not here)
+    if (c.status == engine::RunStatus::kCollision || c.status == engine::RunStatus::kNearMiss)
+      risk::set_contact(t, c, {p.total_mps, p.normal_mps, p.energy_J});
     t.cases.push_back(c);
   }
   return t;
 }
 
 /// Writes the example into a migrated, empty store (cell ids 1 and 2); returns the
-/// campaign_id.
-inline std::int64_t write_paper_store(db::Database& store) {
+/// campaign_id. outcomes_reversed: the outcome rows in the reverse order of their Cases
+/// (the campaign writer stores them in Case order; an MPI run or an edit may not).
+inline std::int64_t write_paper_store(db::Database& store, bool outcomes_reversed = false) {
   using engine::FailureType;
   const std::int64_t id =
       db::insert_campaign(store, {"paper", "test-engine", 7, kPaperApproachesPerYear, "0123", "2024-01-01T00:00:00Z"});
@@ -179,6 +167,7 @@ inline std::int64_t write_paper_store(db::Database& store) {
     outcomes.push_back({key, o, {}});
   }
   db::insert_run_cases(store, id, cases);
+  if (outcomes_reversed) std::reverse(outcomes.begin(), outcomes.end());
   db::write_outcomes(store, outcomes);
   return id;
 }

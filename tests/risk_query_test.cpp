@@ -63,9 +63,11 @@ RiskTable mixed_table() {
         c.position = k;
         c.has_outcome = true;
         c.status = kinds[static_cast<int>(next() * 4)];
-        c.impact_speed_mps = c.near_miss_speed_mps = 3.5 * next();
-        c.impact_normal_speed_mps = c.near_miss_normal_speed_mps = 0.5 * c.impact_speed_mps;
-        c.impact_energy_J = c.near_miss_energy_J = 1e6 * next();
+        RiskContact contact;
+        contact.speed_mps = 3.5 * next();
+        contact.normal_speed_mps = 0.5 * contact.speed_mps;
+        contact.energy_J = 1e6 * next();
+        if (c.status == RunStatus::kCollision || c.status == RunStatus::kNearMiss) set_contact(t, c, contact);
         t.cases.push_back(c);
       }
   return t;
@@ -232,8 +234,9 @@ TEST_SUITE("risk/query") {
     t.cases.resize(2);  // A ref, A engine@1000 (a collision of weight 0.0045)
     for (int k = 0; k <= 30; ++k) {
       CAPTURE(k);
-      t.cases[1].impact_normal_speed_mps = k / 10.0;
-      t.cases[1].impact_speed_mps = std::nextafter(k / 10.0, -1.0);
+      RiskContact& contact = t.contacts[static_cast<std::size_t>(t.cases[1].contact)];
+      contact.normal_speed_mps = k / 10.0;
+      contact.speed_mps = std::nextafter(k / 10.0, -1.0);
       const RiskResult r = evaluate(t);
       CHECK_CLOSE(bin(r.normal_speed_histogram, std::min(k, 29)), 0.0045);
       CHECK_CLOSE(bin(r.total_speed_histogram, std::clamp(k - 1, 0, 29)), 0.0045);

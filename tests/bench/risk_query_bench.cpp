@@ -1,8 +1,12 @@
 // Benchmarks of the risk query (issue 6: the default campaign's store under 50 ms of
 // compute, a synthetic 1 000 000-Case table under 1 s):
 //   BM_Evaluate/N             risk::evaluate() on a synthetic table of about N Cases;
-//   BM_ReadAndEvaluate/N      db::read_risk_table() + evaluate() of a synthetic store of
-//                             about N Cases (built once per N under /tmp, removed at exit).
+//   BM_ReadAndEvaluate/cases:N/shuffled:S
+//                             db::read_risk_table() + evaluate() of a synthetic store of
+//                             about N Cases (built once per N under /tmp, removed at exit);
+//                             S = 1: the outcomes written in a shuffled order, not in the
+//                             order of their Cases as the campaign writer stores them (the
+//                             reader's slow path, db/risk_reader.cpp).
 // The synthetic campaign has the default's shape: per cell one reference run and 7
 // failures x 2 positions (15 Cases), 1 % collisions, 2 % near misses, 5 % timeouts, from a
 // fixed LCG. Run e.g. `build/release/tests/bench/offrisk_bench --benchmark_filter=Evaluate
@@ -14,6 +18,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <unistd.h>
@@ -75,9 +80,11 @@ risk::RiskTable synthetic_table(std::int64_t cases) {
         c.position = k;
         c.has_outcome = true;
         c.status = draw_status(g);
-        c.impact_speed_mps = c.near_miss_speed_mps = 3.2 * g.next();
-        c.impact_normal_speed_mps = c.near_miss_normal_speed_mps = 0.6 * c.impact_speed_mps;
-        c.impact_energy_J = c.near_miss_energy_J = 1e8 * g.next();
+        risk::RiskContact contact;
+        contact.speed_mps = 3.2 * g.next();
+        contact.normal_speed_mps = 0.6 * contact.speed_mps;
+        contact.energy_J = 1e8 * g.next();
+        if (c.status == RunStatus::kCollision || c.status == RunStatus::kNearMiss) risk::set_contact(t, c, contact);
         t.cases.push_back(c);
       }
   return t;
@@ -95,8 +102,9 @@ void BM_Evaluate(benchmark::State& state) {
 // the synthetic table written with the store's own writers, one file per size
 struct SyntheticStore {
   std::string path;
-  explicit SyntheticStore(std::int64_t cases)
-      : path("/tmp/offrisk_bench_store_" + std::to_string(::getpid()) + "_" + std::to_string(cases) + ".db") {
+  SyntheticStore(std::int64_t cases, bool shuffled)
+      : path("/tmp/offrisk_bench_store_" + std::to_string(::getpid()) + "_" + std::to_string(cases) +
+             (shuffled ? "_shuffled" : "") + ".db") {
     remove_files();
     const risk::RiskTable t = synthetic_table(cases);
     db::Database store(path);
@@ -140,11 +148,17 @@ struct SyntheticStore {
       offrisk::engine::Outcome o;
       o.status = c.status;
       o.failure = r.failure;
-      const offrisk::engine::Impact contact{1.0, {0.0, 0.0}, c.impact_speed_mps, c.impact_normal_speed_mps,
-                                            c.impact_energy_J};
-      if (c.status == RunStatus::kCollision) o.collision = contact;
-      if (c.status == RunStatus::kNearMiss) o.near_miss = contact;
+      if (c.contact >= 0) {
+        const risk::RiskContact& k = t.contacts[static_cast<std::size_t>(c.contact)];
+        const offrisk::engine::Impact contact{1.0, {0.0, 0.0}, k.speed_mps, k.normal_speed_mps, k.energy_J};
+        (c.status == RunStatus::kCollision ? o.collision : o.near_miss) = contact;
+      }
       outcomes.push_back({key, o, {}});
+    }
+    if (shuffled) {  // Fisher-Yates with the fixed LCG
+      Lcg g;
+      for (std::size_t i = outcomes.size(); i > 1; --i)
+        std::swap(outcomes[i - 1], outcomes[static_cast<std::size_t>(g.next() * static_cast<double>(i))]);
     }
     db::insert_run_cases(store, id, rows);
     db::write_outcomes(store, outcomes);
@@ -157,9 +171,10 @@ struct SyntheticStore {
 };
 
 void BM_ReadAndEvaluate(benchmark::State& state) {
-  static std::map<std::int64_t, std::unique_ptr<SyntheticStore>> stores;
-  auto& store = stores[state.range(0)];
-  if (!store) store = std::make_unique<SyntheticStore>(state.range(0));
+  static std::map<std::pair<std::int64_t, bool>, std::unique_ptr<SyntheticStore>> stores;
+  const bool shuffled = state.range(1) != 0;
+  auto& store = stores[{state.range(0), shuffled}];
+  if (!store) store = std::make_unique<SyntheticStore>(state.range(0), shuffled);
   std::size_t cases = 0;
   for (auto _ : state) {
     const auto connection = db::open_store_read_only(store->path);
@@ -174,4 +189,9 @@ void BM_ReadAndEvaluate(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_Evaluate)->Arg(3240)->Arg(1000000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ReadAndEvaluate)->Arg(3240)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReadAndEvaluate)
+    ->ArgNames({"cases", "shuffled"})
+    ->Args({3240, 0})
+    ->Args({1000000, 0})
+    ->Args({1000000, 1})
+    ->Unit(benchmark::kMillisecond);
