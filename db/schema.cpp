@@ -18,6 +18,9 @@
 // - Booleans are INTEGER 0 or 1 (CHECKed).
 #include "db/schema.hpp"
 
+#include <filesystem>
+#include <system_error>
+
 #include <sys/stat.h>
 
 #include <fmt/format.h>
@@ -318,7 +321,43 @@ void check_store(Database& db) {
   if (version != schema_version())
     throw NotAStore(fmt::format("{}: the store is at schema version {}, this program reads version {}{}", db.path(),
                                 version, schema_version(),
-                                version < schema_version() ? " (open it read-write once to migrate it)" : ""));
+                                version < schema_version() ? " (an offrisk run or refine on it migrates it)" : ""));
+}
+
+void check_store_for_writing(const std::string& path) {
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0) {
+    std::string dir = std::filesystem::path(path).parent_path().string();
+    if (dir.empty()) dir = ".";
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec))
+      throw NotAStore(fmt::format("{}: no such directory (got '{}', expected an existing directory)", path, dir));
+    return;  // a new store
+  }
+  if (!S_ISREG(info.st_mode)) throw NotAStore(fmt::format("{}: not a regular file", path));
+  if (info.st_size == 0) return;  // SQLite takes an empty file as a new database
+  int version = 0;
+  std::int64_t tables = 0;
+  bool has_campaign = false;
+  try {
+    Database db(path, OpenMode::kReadOnly);
+    version = user_version(db);  // the first read of the file: "file is not a database" here
+    Statement st(db, "SELECT count(*), coalesce(sum(name = 'campaign'), 0) FROM sqlite_schema WHERE type = 'table'");
+    st.step();
+    tables = st.column_int64(0);
+    has_campaign = st.column_int64(1) != 0;
+  } catch (const DbError& e) {
+    throw NotAStore(fmt::format("{}: not an offrisk store (got a file SQLite cannot read as a database: {})", path,
+                                e.what()));
+  }
+  if (version == 0 && tables > 0)
+    throw NotAStore(fmt::format("{}: not an offrisk store (got an SQLite database with {} tables and no offrisk "
+                                "schema, expected a store or a new file)",
+                                path, tables));
+  if (version > 0 && !has_campaign)
+    throw NotAStore(fmt::format("{}: not an offrisk store (got an SQLite database at user_version {} without a "
+                                "campaign table, expected a store or a new file)",
+                                path, version));
 }
 
 std::unique_ptr<Database> open_store_read_only(const std::string& path) {

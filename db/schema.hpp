@@ -53,6 +53,14 @@ class NotAStore : public DbError {
 /// not SQLite at all).
 void check_store(Database& db);
 
+/// Before a file is opened for writing as a store (offrisk run, refine): path is an offrisk
+/// store (at any schema version migrate() takes), an empty file, or no file yet in an
+/// existing directory. Reads only, and opens nothing for writing, so that a wrong path
+/// changes no file: opening it read-write would already switch it to WAL mode. Throws
+/// NotAStore otherwise: a directory, a missing directory, a file that is not SQLite, an
+/// SQLite database of another program (tables, no offrisk schema).
+void check_store_for_writing(const std::string& path);
+
 /// Opens an existing store read-only (OpenMode::kReadOnly: nothing is created or written,
 /// a running campaign may go on writing) and check_store()s it. Throws NotAStore when the
 /// file does not exist or cannot be opened as a store.

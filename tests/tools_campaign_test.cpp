@@ -316,6 +316,43 @@ TEST_SUITE("tools/campaign") {
     }
   }
 
+  TEST_CASE("a --db or refine store that is not an offrisk store exits with status 2 and changes no file") {
+    const TempFile text("text_file"), foreign("foreign_sqlite"), empty("empty_file");
+    { std::ofstream(text.path) << "name,value\nwind,25\n"; }
+    {
+      const Connection c(foreign.path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);  // another program's database
+      CHECK(c.rows("CREATE TABLE readings (t REAL, v REAL)").empty());
+      CHECK(c.rows("INSERT INTO readings VALUES (1.0, 2.0)").empty());
+    }
+    { std::ofstream{empty.path}; }
+    struct Bad {
+      std::string path, says;
+    };
+    for (const Bad& b : {Bad{text.path, "not an offrisk store (got a file SQLite cannot read as a database"},
+                         Bad{foreign.path, "not an offrisk store (got an SQLite database with 1 tables and no offrisk schema"},
+                         Bad{"/nonexistent_offrisk_dir/x.db", "no such directory (got '/nonexistent_offrisk_dir'"},
+                         Bad{std::filesystem::temp_directory_path().string(), "not a regular file"}}) {
+      CAPTURE(b.path);
+      const bool existed = std::filesystem::exists(b.path);
+      const std::string before = existed && std::filesystem::is_regular_file(b.path) ? slurp(b.path) : "";
+      const Run r = run_offrisk({"run", kDiverging, "--db", b.path});
+      CHECK(r.status == 2);
+      CHECK(contains(r.err, "--db " + b.path + ": " + b.says));
+      CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+      const Run refine = run_offrisk({"refine", b.path});
+      CHECK(refine.status == 2);
+      CHECK(std::count(refine.err.begin(), refine.err.end(), '\n') == 1);
+      CHECK(std::filesystem::exists(b.path) == existed);
+      if (existed && std::filesystem::is_regular_file(b.path)) CHECK(slurp(b.path) == before);
+      for (const char* suffix : {"-wal", "-shm", "-journal"}) CHECK_FALSE(std::filesystem::exists(b.path + suffix));
+    }
+    // an empty file is a new store to run into, and no store to refine
+    const Run refine_empty = run_offrisk({"refine", empty.path});
+    CHECK(refine_empty.status == 2);
+    CHECK(contains(refine_empty.err, empty.path + ": the store holds no campaign"));
+    CHECK(std::filesystem::file_size(empty.path) == 0);
+  }
+
   TEST_CASE("a diverging Case is stored with its status and reason, and the campaign completes") {
     const TempFile store("diverging");
     const Run r = run_offrisk({"run", kDiverging, "--db", store.path, "--json"});

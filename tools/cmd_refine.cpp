@@ -65,6 +65,12 @@ void refine(const RefineFlags& o) {
   if (o.max_runs < -1) throw UsageError(fmt::format("--max-runs: must be >= 0 (got {})", o.max_runs));
   const bool near_miss_counts = o.near_miss_counts == "yes";
 
+  try {
+    db::check_store_for_writing(o.store);  // a wrong file stays untouched
+  } catch (const db::NotAStore& e) {
+    throw UsageError(e.what());
+  }
+  if (std::filesystem::file_size(o.store) == 0) throw UsageError(fmt::format("{}: the store holds no campaign", o.store));
   db::Database store(o.store);
   db::migrate(store);
   const std::optional<db::StoredCampaign> sc = db::read_campaign(store);

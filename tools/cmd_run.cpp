@@ -138,6 +138,11 @@ void run_campaign(const RunOptions& o) {
   std::optional<db::Database> opened;
   std::vector<std::size_t> todo;
   try {
+    try {
+      db::check_store_for_writing(o.db);  // a wrong --db is a usage error and stays untouched
+    } catch (const db::NotAStore& e) {
+      throw UsageError(fmt::format("--db {}", e.what()));
+    }
     opened.emplace(o.db);
     todo = open_store(o, *opened, c, m, hash);
   } catch (const UsageError&) {
