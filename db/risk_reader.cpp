@@ -215,10 +215,10 @@ void set_outcome(risk::RiskTable& t, risk::RiskCase& c, RunStatus status, const 
 // SQLite probes outcome's key index and then the table per Case, which cost 0.7 s of the
 // 1.05 s a 1 000 000-Case store took; the two scans take 0.4 s (tests/bench). The writer
 // stores outcomes in the order of their Cases (a batch in matrix order), so each outcome is
-// first tried against the Case after the previous one's; the others (an MPI run's blocks,
-// an edited file) wait in batches for the key index (key_index.hpp), built at the first
-// of them. An outcome of no Case of this campaign (another campaign of the file) is
-// skipped.
+// first tried against the Case after the previous one's; the others (the first of each
+// block an MPI run's writer stores, every row of an edited or shuffled file) are looked up
+// in the key index (key_index.hpp), built at the first of them. An outcome of no Case of
+// this campaign (another campaign of the file) is skipped.
 void read_outcomes(Database& db, risk::RiskTable& t, const std::vector<std::uint64_t>& keys) {
   Statement st(db,
                "SELECT case_key, status, impact_speed_mps, impact_normal_speed_mps, impact_energy_J, "
@@ -230,7 +230,8 @@ void read_outcomes(Database& db, risk::RiskTable& t, const std::vector<std::uint
   pending.reserve(kBatch);
   std::vector<std::uint64_t> pending_keys(kBatch);
   std::vector<std::int64_t> found(kBatch);
-  std::size_t next = 0;  // the Case the next outcome is tried against
+  std::size_t next = 0;   // the Case the next outcome is tried against
+  bool in_order = true;   // the previous outcome was that of Case next - 1
   const auto flush = [&] {
     if (pending.empty()) return;
     if (!index) index = std::make_unique<KeyIndex>(keys);
@@ -259,10 +260,14 @@ void read_outcomes(Database& db, risk::RiskTable& t, const std::vector<std::uint
     if (pending.empty() && next < keys.size() && keys[next] == *key) {
       set_outcome(t, t.cases[next], status, contact);
       ++next;
+      in_order = true;
       continue;
     }
     pending.push_back({*key, status, contact});
-    if (pending.size() == kBatch) flush();
+    // the first outcome out of order after one in order (an MPI block begins) is looked
+    // up at once, so that the next may follow it; a run of them waits for a full batch
+    if (in_order || pending.size() == kBatch) flush();
+    in_order = false;
   }
   flush();
 }

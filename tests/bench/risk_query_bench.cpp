@@ -1,18 +1,21 @@
 // Benchmarks of the risk query (issue 6: the default campaign's store under 50 ms of
 // compute, a synthetic 1 000 000-Case table under 1 s):
 //   BM_Evaluate/N             risk::evaluate() on a synthetic table of about N Cases;
-//   BM_ReadAndEvaluate/cases:N/shuffled:S
+//   BM_ReadAndEvaluate/cases:N/order:K
 //                             db::read_risk_table() + evaluate() of a synthetic store of
-//                             about N Cases (built once per N under /tmp, removed at exit);
-//                             S = 1: the outcomes written in a shuffled order, not in the
-//                             order of their Cases as the campaign writer stores them (the
-//                             reader's slow path, db/risk_reader.cpp).
+//                             about N Cases (built once per N and K under /tmp, removed at
+//                             exit), its outcome rows in the order of their Cases (K = 0, as
+//                             `offrisk run` stores them), in shuffled blocks of 64 (K = 1, as
+//                             an MPI run may) or each row shuffled (K = 2, the reader's worst
+//                             case, db/risk_reader.cpp). The rows are as wide as a real
+//                             store's (reasons, every column a run fills).
 // The synthetic campaign has the default's shape: per cell one reference run and 7
 // failures x 2 positions (15 Cases), 1 % collisions, 2 % near misses, 5 % timeouts, from a
 // fixed LCG. Run e.g. `build/release/tests/bench/offrisk_bench --benchmark_filter=Evaluate
 // --benchmark_repetitions=5`.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <map>
@@ -99,12 +102,49 @@ void BM_Evaluate(benchmark::State& state) {
   state.counters["cases"] = static_cast<double>(t.cases.size());
 }
 
-// the synthetic table written with the store's own writers, one file per size
+// a hash-like case key, as risk::case_key's FNV-1a gives (splitmix64's finaliser)
+std::uint64_t splitmix64(std::uint64_t i) {
+  std::uint64_t z = (i + 1) * 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+// An outcome row as wide as a real one (the default campaign's store: 205 bytes of table
+// per outcome, of which 75 the reason): every column a run fills, the engine's sentences.
+offrisk::engine::Outcome typical_outcome(RunStatus status, Lcg& g) {
+  offrisk::engine::Outcome o;
+  o.status = status;
+  o.reason = status == RunStatus::kCollision  ? "the tanker touched the facility"
+             : status == RunStatus::kNearMiss ? "the tanker entered the facility's domain"
+             : status == RunStatus::kTimeout  ? "the scenario did not finish within its maximum duration"
+                                              : "the approach was called off (off its track or too slow) and stayed "
+                                                "clear of the facility";
+  o.end_time = 10800.0 * g.next();
+  o.min_distance = 500.0 * g.next();
+  o.max_engine_fraction = g.next();
+  o.max_rudder = 0.6 * g.next();
+  o.tug_mean_fraction = {g.next(), 0.0};
+  o.tug_max_fraction = {g.next(), 0.0};
+  o.peak_hawser_tension = 1e6 * g.next();
+  o.failure_time = o.end_time * g.next();
+  o.abort_time = *o.failure_time + 30.0;
+  return o;
+}
+
+// the order of the outcome rows in the file
+enum class Order {
+  kCases,   // that of their Cases, as `offrisk run` on one machine stores them
+  kBlocks,  // blocks of 64 Cases in a shuffled order, as an MPI run's writer may store them
+  kRows,    // every row shuffled (an edited file): the reader's worst case
+};
+
+// the synthetic table written with the store's own writers, one file per size and order
 struct SyntheticStore {
   std::string path;
-  SyntheticStore(std::int64_t cases, bool shuffled)
-      : path("/tmp/offrisk_bench_store_" + std::to_string(::getpid()) + "_" + std::to_string(cases) +
-             (shuffled ? "_shuffled" : "") + ".db") {
+  SyntheticStore(std::int64_t cases, Order order)
+      : path("/tmp/offrisk_bench_store_" + std::to_string(::getpid()) + "_" + std::to_string(cases) + "_" +
+             std::to_string(static_cast<int>(order)) + ".db") {
     remove_files();
     const risk::RiskTable t = synthetic_table(cases);
     db::Database store(path);
@@ -132,10 +172,12 @@ struct SyntheticStore {
     db::insert_failure_positions(store, id, positions);
     std::vector<db::RunCaseRow> rows;
     std::vector<db::StoredOutcome> outcomes;
+    Lcg filler;
+    filler.state = 7;
     for (std::size_t i = 0; i < t.cases.size(); ++i) {
       const risk::RiskCase& c = t.cases[i];
       char key[17];
-      std::snprintf(key, sizeof key, "%016zx", i);
+      std::snprintf(key, sizeof key, "%016llx", static_cast<unsigned long long>(splitmix64(i)));
       db::RunCaseRow r;
       r.case_key = key;
       r.cell_id = t.cells[static_cast<std::size_t>(c.cell)].cell_id;
@@ -145,8 +187,7 @@ struct SyntheticStore {
         r.at_distance_m = c.position == 0 ? 1000.0 : 300.0;
       }
       rows.push_back(r);
-      offrisk::engine::Outcome o;
-      o.status = c.status;
+      offrisk::engine::Outcome o = typical_outcome(c.status, filler);
       o.failure = r.failure;
       if (c.contact >= 0) {
         const risk::RiskContact& k = t.contacts[static_cast<std::size_t>(c.contact)];
@@ -155,14 +196,27 @@ struct SyntheticStore {
       }
       outcomes.push_back({key, o, {}});
     }
-    if (shuffled) {  // Fisher-Yates with the fixed LCG
+    if (order != Order::kCases) {  // Fisher-Yates with the fixed LCG, of rows or of blocks of 64 rows
+      const std::size_t block = order == Order::kBlocks ? 64 : 1, blocks = (outcomes.size() + block - 1) / block;
+      std::vector<std::size_t> perm(blocks);
+      for (std::size_t i = 0; i < blocks; ++i) perm[i] = i;
       Lcg g;
-      for (std::size_t i = outcomes.size(); i > 1; --i)
-        std::swap(outcomes[i - 1], outcomes[static_cast<std::size_t>(g.next() * static_cast<double>(i))]);
+      for (std::size_t i = blocks; i > 1; --i)
+        std::swap(perm[i - 1], perm[static_cast<std::size_t>(g.next() * static_cast<double>(i))]);
+      std::vector<db::StoredOutcome> moved;
+      moved.reserve(outcomes.size());
+      for (const std::size_t b : perm)
+        for (std::size_t i = b * block; i < std::min(outcomes.size(), (b + 1) * block); ++i)
+          moved.push_back(std::move(outcomes[i]));
+      outcomes = std::move(moved);
     }
     db::insert_run_cases(store, id, rows);
     db::write_outcomes(store, outcomes);
     tx.commit();
+    store.exec("PRAGMA wal_checkpoint(TRUNCATE)");
+    // the file written back before it is timed: a write-back of its 0.4 GB during the
+    // reads made them 0.8 to 1.3 s from one run to the next
+    ::sync();
   }
   ~SyntheticStore() { remove_files(); }
   void remove_files() const {
@@ -171,10 +225,9 @@ struct SyntheticStore {
 };
 
 void BM_ReadAndEvaluate(benchmark::State& state) {
-  static std::map<std::pair<std::int64_t, bool>, std::unique_ptr<SyntheticStore>> stores;
-  const bool shuffled = state.range(1) != 0;
-  auto& store = stores[{state.range(0), shuffled}];
-  if (!store) store = std::make_unique<SyntheticStore>(state.range(0), shuffled);
+  static std::map<std::pair<std::int64_t, std::int64_t>, std::unique_ptr<SyntheticStore>> stores;
+  auto& store = stores[{state.range(0), state.range(1)}];
+  if (!store) store = std::make_unique<SyntheticStore>(state.range(0), static_cast<Order>(state.range(1)));
   std::size_t cases = 0;
   for (auto _ : state) {
     const auto connection = db::open_store_read_only(store->path);
@@ -190,8 +243,9 @@ void BM_ReadAndEvaluate(benchmark::State& state) {
 
 BENCHMARK(BM_Evaluate)->Arg(3240)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReadAndEvaluate)
-    ->ArgNames({"cases", "shuffled"})
+    ->ArgNames({"cases", "order"})
     ->Args({3240, 0})
     ->Args({1000000, 0})
     ->Args({1000000, 1})
+    ->Args({1000000, 2})
     ->Unit(benchmark::kMillisecond);
