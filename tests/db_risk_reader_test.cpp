@@ -44,9 +44,10 @@ struct PaperStore {
   TempFile file;
   db::Database db;
   std::int64_t campaign_id = 0;
-  explicit PaperStore(const char* stem, bool outcomes_reversed = false) : file(stem), db(file.path) {
+  explicit PaperStore(const char* stem, offrisk::testing::OutcomeOrder order = offrisk::testing::OutcomeOrder::kCases)
+      : file(stem), db(file.path) {
     db::migrate(db);
-    campaign_id = offrisk::testing::write_paper_store(db, outcomes_reversed);
+    campaign_id = offrisk::testing::write_paper_store(db, order);
   }
 };
 
@@ -54,11 +55,15 @@ struct PaperStore {
 
 TEST_SUITE("db/risk_reader") {
   TEST_CASE("a store reads back as the table it was written from, whatever the order of its outcome rows") {
-    bool reversed = false;
-    SUBCASE("outcomes in the order of their Cases, as the campaign writer stores them") { reversed = false; }
-    SUBCASE("outcomes in the reverse order") { reversed = true; }
-    CAPTURE(reversed);
-    PaperStore s("reader_table", reversed);
+    using offrisk::testing::OutcomeOrder;
+    OutcomeOrder order = OutcomeOrder::kCases;
+    SUBCASE("outcomes in the order of their Cases, as the campaign writer stores them") { order = OutcomeOrder::kCases; }
+    SUBCASE("outcomes in blocks out of order, as an MPI run's writer may store them") {
+      order = OutcomeOrder::kBlocksSwapped;
+    }
+    SUBCASE("outcomes in the reverse order") { order = OutcomeOrder::kReversed; }
+    CAPTURE(static_cast<int>(order));
+    PaperStore s("reader_table", order);
     const risk::RiskTable t = db::read_risk_table(s.db);
     const risk::RiskTable want = offrisk::testing::paper_table();
     CHECK(t.approaches_per_year == want.approaches_per_year);

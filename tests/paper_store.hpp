@@ -108,10 +108,14 @@ inline risk::RiskTable paper_table() {
   return t;
 }
 
+/// The order of the outcome rows: that of their Cases (as `offrisk run` stores them), the
+/// second half of the Cases first (blocks out of order, as an MPI run's writer may store
+/// them), or reversed (every row out of order, as an edit may leave them).
+enum class OutcomeOrder { kCases, kBlocksSwapped, kReversed };
+
 /// Writes the example into a migrated, empty store (cell ids 1 and 2); returns the
-/// campaign_id. outcomes_reversed: the outcome rows in the reverse order of their Cases
-/// (the campaign writer stores them in Case order; an MPI run or an edit may not).
-inline std::int64_t write_paper_store(db::Database& store, bool outcomes_reversed = false) {
+/// campaign_id.
+inline std::int64_t write_paper_store(db::Database& store, OutcomeOrder order = OutcomeOrder::kCases) {
   using engine::FailureType;
   const std::int64_t id =
       db::insert_campaign(store, {"paper", "test-engine", 7, kPaperApproachesPerYear, "0123", "2024-01-01T00:00:00Z"});
@@ -167,7 +171,9 @@ inline std::int64_t write_paper_store(db::Database& store, bool outcomes_reverse
     outcomes.push_back({key, o, {}});
   }
   db::insert_run_cases(store, id, cases);
-  if (outcomes_reversed) std::reverse(outcomes.begin(), outcomes.end());
+  if (order == OutcomeOrder::kReversed) std::reverse(outcomes.begin(), outcomes.end());
+  if (order == OutcomeOrder::kBlocksSwapped)
+    std::rotate(outcomes.begin(), outcomes.begin() + static_cast<std::ptrdiff_t>(outcomes.size() / 2), outcomes.end());
   db::write_outcomes(store, outcomes);
   return id;
 }
