@@ -1,21 +1,35 @@
 // The case-key index of key_index.hpp.
 #include "db/key_index.hpp"
 
+#include <array>
+
 namespace offrisk::db {
+
+namespace {
+
+// the value of each character as a lower-case hex digit; 0x10 for any other. A table and
+// not comparisons: the digits of hash keys are random, and a branch per character
+// mispredicted so often that parsing took 15 % of a 1 000 000-Case read.
+constexpr std::array<std::uint8_t, 256> kHexDigit = [] {
+  std::array<std::uint8_t, 256> t{};
+  for (auto& v : t) v = 0x10;
+  for (int c = '0'; c <= '9'; ++c) t[static_cast<std::size_t>(c)] = static_cast<std::uint8_t>(c - '0');
+  for (int c = 'a'; c <= 'f'; ++c) t[static_cast<std::size_t>(c)] = static_cast<std::uint8_t>(c - 'a' + 10);
+  return t;
+}();
+
+}  // namespace
 
 std::optional<std::uint64_t> case_key_value(std::string_view key) noexcept {
   if (key.size() != 16) return std::nullopt;
   std::uint64_t v = 0;
+  unsigned bad = 0;
   for (const char ch : key) {
-    unsigned d;
-    if (ch >= '0' && ch <= '9')
-      d = static_cast<unsigned>(ch - '0');
-    else if (ch >= 'a' && ch <= 'f')
-      d = static_cast<unsigned>(ch - 'a' + 10);
-    else
-      return std::nullopt;
-    v = v << 4 | d;
+    const unsigned d = kHexDigit[static_cast<unsigned char>(ch)];
+    bad |= d;
+    v = v << 4 | (d & 0xF);
   }
+  if (bad & 0x10) return std::nullopt;
   return v;
 }
 

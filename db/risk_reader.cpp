@@ -147,10 +147,12 @@ std::int32_t cell_index(const risk::RiskTable& t, std::int64_t cell_id, std::int
 // The Cases of the campaign, in rowid order; keys[i] is the key of t.cases[i].
 void read_run_cases(Database& db, std::int64_t campaign_id, risk::RiskTable& t, std::vector<std::uint64_t>& keys) {
   {
-    Statement count(db, "SELECT count(*) FROM run_case WHERE campaign_id = ?1");
-    count.bind(1, campaign_id);
-    count.step();
-    t.cases.reserve(static_cast<std::size_t>(count.column_int64(0)));
+    // all the file's rows: exact for a file of one campaign, a bound otherwise, and SQLite
+    // counts a whole table from its smallest index's pages (5 ms for 1 000 000 rows) where
+    // a count of one campaign's rows steps through them (50-100 ms)
+    Statement rows(db, "SELECT count(*) FROM run_case");
+    rows.step();
+    t.cases.reserve(static_cast<std::size_t>(rows.column_int64(0)));
     keys.reserve(t.cases.capacity());
   }
   // NOT INDEXED: a scan of run_case in rowid order needs no sort (a file normally holds one
@@ -220,10 +222,21 @@ void set_outcome(risk::RiskTable& t, risk::RiskCase& c, RunStatus status, const 
 // in the key index (key_index.hpp), built at the first of them. An outcome of no Case of
 // this campaign (another campaign of the file) is skipped.
 void read_outcomes(Database& db, risk::RiskTable& t, const std::vector<std::uint64_t>& keys) {
-  Statement st(db,
-               "SELECT case_key, status, impact_speed_mps, impact_normal_speed_mps, impact_energy_J, "
-               "near_miss_speed_mps, near_miss_normal_speed_mps, near_miss_energy_J FROM outcome NOT INDEXED "
-               "ORDER BY rowid");
+  // the scan selects no contact column: SQLite decodes every selected column of every row,
+  // and the six contact columns (deep in a 37-column record) cost 0.3 s per 1 000 000 rows;
+  // a contact is read by rowid while its page is still in the cache
+  Statement st(db, "SELECT rowid, case_key, status FROM outcome NOT INDEXED ORDER BY rowid");
+  Statement collision(db, "SELECT impact_speed_mps, impact_normal_speed_mps, impact_energy_J FROM outcome "
+                          "WHERE rowid = ?1");
+  Statement near_miss(db, "SELECT near_miss_speed_mps, near_miss_normal_speed_mps, near_miss_energy_J FROM outcome "
+                          "WHERE rowid = ?1");
+  const auto contact_of = [](Statement& q, std::int64_t rowid) {
+    q.bind(1, rowid);
+    risk::RiskContact k;
+    if (q.step()) k = {real_or_nan(q, 0), real_or_nan(q, 1), real_or_nan(q, 2)};
+    q.reset();
+    return k;
+  };
   constexpr std::size_t kBatch = 256;
   std::unique_ptr<KeyIndex> index;
   std::vector<PendingOutcome> pending;
@@ -247,15 +260,12 @@ void read_outcomes(Database& db, risk::RiskTable& t, const std::vector<std::uint
     pending.clear();
   };
   while (st.step()) {
-    const auto key = case_key_value(st.column_text_view(0));
+    const auto key = case_key_value(st.column_text_view(1));
     if (!key) continue;  // outcome.case_key references run_case: no Case has this key
-    const RunStatus status = status_from_name(st.column_text_view(1));
-    // the contact columns only where there is a contact (few rows)
+    const RunStatus status = status_from_name(st.column_text_view(2));
     risk::RiskContact contact;
-    if (status == RunStatus::kCollision)
-      contact = {real_or_nan(st, 2), real_or_nan(st, 3), real_or_nan(st, 4)};
-    else if (status == RunStatus::kNearMiss)
-      contact = {real_or_nan(st, 5), real_or_nan(st, 6), real_or_nan(st, 7)};
+    if (status == RunStatus::kCollision) contact = contact_of(collision, st.column_int64(0));
+    if (status == RunStatus::kNearMiss) contact = contact_of(near_miss, st.column_int64(0));
 
     if (pending.empty() && next < keys.size() && keys[next] == *key) {
       set_outcome(t, t.cases[next], status, contact);
