@@ -3,6 +3,8 @@
 
 #include <array>
 
+#include "db/huge_pages.hpp"
+
 namespace offrisk::db {
 
 namespace {
@@ -35,6 +37,8 @@ std::optional<std::uint64_t> case_key_value(std::string_view key) noexcept {
 
 KeyIndex::KeyIndex(const std::vector<std::uint64_t>& keys) : keys_(keys) {
   while ((std::size_t{1} << bits_) < 2 * keys.size()) ++bits_;
+  slots_.reserve(std::size_t{1} << bits_);
+  advise_huge_pages(slots_.data(), slots_.capacity() * sizeof(std::uint32_t));
   slots_.assign(std::size_t{1} << bits_, 0);
   const std::size_t mask = slots_.size() - 1;
   for (std::size_t i = 0; i < keys.size(); ++i) {

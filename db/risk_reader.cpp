@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "db/huge_pages.hpp"
 #include "db/key_index.hpp"
 
 namespace offrisk::db {
@@ -154,6 +155,8 @@ void read_run_cases(Database& db, std::int64_t campaign_id, risk::RiskTable& t, 
     rows.step();
     t.cases.reserve(static_cast<std::size_t>(rows.column_int64(0)));
     keys.reserve(t.cases.capacity());
+    advise_huge_pages(t.cases.data(), t.cases.capacity() * sizeof(risk::RiskCase));
+    advise_huge_pages(keys.data(), keys.capacity() * sizeof(std::uint64_t));
   }
   // NOT INDEXED: a scan of run_case in rowid order needs no sort (a file normally holds one
   // campaign, so the index on campaign_id would select nearly every row anyway)
