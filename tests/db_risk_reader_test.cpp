@@ -20,17 +20,15 @@
 #include "db/table_reader.hpp"
 #include "risk/query.hpp"
 #include "risk/what_if.hpp"
+#include "tests/near_equal.hpp"
 #include "tests/paper_store.hpp"
 #include "tests/temp_file.hpp"
 
 using namespace offrisk;
+using offrisk::testing::near_equal;
 using offrisk::testing::TempFile;
 
 namespace {
-
-bool close(double a, double b, double rel = 1e-15) {
-  return a == b || std::abs(a - b) <= rel * std::max(std::abs(a), std::abs(b));
-}
 
 bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 
@@ -106,17 +104,17 @@ TEST_SUITE("db/risk_reader") {
   TEST_CASE("the numbers of a store are the ones worked out on paper") {
     PaperStore s("reader_paper");
     const risk::RiskResult r = risk::evaluate(db::read_risk_table(s.db));
-    CHECK(close(r.probability_per_approach, 0.401));
-    CHECK(close(r.unassessed_probability, 0.011));
-    CHECK(close(r.sensitivities[0].dP_dp, 0.5));
-    CHECK(close(r.normal_speed_histogram[2].probability, 0.0085));
+    CHECK(near_equal(r.probability_per_approach, 0.401));
+    CHECK(near_equal(r.unassessed_probability, 0.011));
+    CHECK(near_equal(r.sensitivities[0].dP_dp, 0.5));
+    CHECK(near_equal(r.normal_speed_histogram[2].probability, 0.0085));
   }
 
   TEST_CASE("an edit of the probability tables in the store changes the next answer") {
     PaperStore s("reader_edit");
     s.db.exec("UPDATE failure_type SET probability_per_approach = 0.02 WHERE name = 'engine'");
     const risk::RiskTable edited = db::read_risk_table(s.db);
-    CHECK(close(risk::evaluate(edited).probability_per_approach, 0.406));  // 0.401 + 0.01 · 0.5
+    CHECK(near_equal(risk::evaluate(edited).probability_per_approach, 0.406));  // 0.401 + 0.01 · 0.5
 
     // --set gives the same table as the edit
     PaperStore fresh("reader_edit_set");
@@ -128,7 +126,7 @@ TEST_SUITE("db/risk_reader") {
     s.db.exec("UPDATE environment_cell SET probability = 0.5");
     // Σ p_f = 0.04. A: 0.5 · 0.02 · 0.5 · 2 (collision + near miss) = 0.01;
     // B: 0.5 · 0.96 (reference near miss) + 0.005 (engine@1000m) + 0.005 (tug@300m) = 0.49
-    CHECK(close(risk::evaluate(db::read_risk_table(s.db)).probability_per_approach, 0.5));
+    CHECK(near_equal(risk::evaluate(db::read_risk_table(s.db)).probability_per_approach, 0.5));
   }
 
   TEST_CASE("a refined cell is not a leaf, and only leaves count") {
@@ -155,9 +153,9 @@ TEST_SUITE("db/risk_reader") {
     CHECK(t.cells[2].leaf);
     // A's 0.006 and the child's reference 0.4 · 0.97 = 0.388; B's own Cases left out
     const risk::RiskResult r = risk::evaluate(t);
-    CHECK(close(r.probability_per_approach, 0.394));
+    CHECK(near_equal(r.probability_per_approach, 0.394));
     CHECK(r.cases == 6);
-    CHECK(close(r.unassessed_probability, 0.006));
+    CHECK(near_equal(r.unassessed_probability, 0.006));
   }
 
   TEST_CASE("a missing file is refused as no store and not created") {

@@ -9,26 +9,16 @@
 #include <vector>
 
 #include "risk/query.hpp"
+#include "tests/near_equal.hpp"
 #include "tests/paper_store.hpp"
 
 using namespace offrisk::risk;
 using offrisk::engine::FailureType;
 using offrisk::engine::RunStatus;
+using offrisk::testing::near_equal;
 using offrisk::testing::paper_table;
 
 namespace {
-
-// relative closeness: a few ulps of sums of a handful of terms
-bool close(double a, double b, double rel = 1e-15) {
-  return a == b || std::abs(a - b) <= rel * std::max(std::abs(a), std::abs(b));
-}
-
-#define CHECK_CLOSE(a, b)         \
-  do {                            \
-    CAPTURE(a);                   \
-    CAPTURE(b);                   \
-    CHECK(close((a), (b)));       \
-  } while (false)
 
 double bin(const std::vector<HistogramBin>& bins, int k) { return bins[static_cast<std::size_t>(k)].probability; }
 
@@ -179,7 +169,7 @@ TEST_SUITE("risk/query") {
         RiskTable doubled = t;
         doubled.failures[f].probability *= 2.0;
         const double expected = base.probability_per_approach + t.failures[f].probability * base.sensitivities[f].dP_dp;
-        CHECK(close(P(doubled, {near_miss}), expected, 1e-12));
+        CHECK(near_equal(P(doubled, {near_miss}), expected, 1e-12));
         CHECK(base.sensitivities[f].dP_dp != 0.0);  // the check above can fail
       }
     }
@@ -197,7 +187,7 @@ TEST_SUITE("risk/query") {
     REQUIRE(reference_indicator > 0.0);
     for (RiskFailure& f : t.failures) f.probability = 0.0;
     const RiskResult r = evaluate(t);
-    CHECK(close(r.probability_per_approach, reference_indicator, 1e-14));
+    CHECK(near_equal(r.probability_per_approach, reference_indicator, 1e-14));
     CHECK(r.reference_probability == r.probability_per_approach);
     for (std::size_t f = 0; f < 3; ++f) CHECK(r.by_failure[f].probability == 0.0);
   }

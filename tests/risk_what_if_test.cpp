@@ -3,12 +3,11 @@
 // out on paper (tests/paper_store.hpp).
 #include <doctest/doctest.h>
 
-#include <algorithm>
-#include <cmath>
 #include <vector>
 
 #include "risk/query.hpp"
 #include "risk/what_if.hpp"
+#include "tests/near_equal.hpp"
 #include "tests/paper_store.hpp"
 
 using namespace offrisk::risk;
@@ -16,17 +15,6 @@ using offrisk::engine::FailureType;
 using offrisk::testing::paper_table;
 
 namespace {
-
-bool close(double a, double b, double rel = 1e-15) {
-  return a == b || std::abs(a - b) <= rel * std::max(std::abs(a), std::abs(b));
-}
-
-#define CHECK_CLOSE(a, b)   \
-  do {                      \
-    CAPTURE(a);             \
-    CAPTURE(b);             \
-    CHECK(close((a), (b))); \
-  } while (false)
 
 double P(const RiskTable& t) { return evaluate(t).probability_per_approach; }
 

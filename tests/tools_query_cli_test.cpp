@@ -5,7 +5,6 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -17,6 +16,7 @@
 
 #include "db/database.hpp"
 #include "db/schema.hpp"
+#include "tests/near_equal.hpp"
 #include "tests/paper_store.hpp"
 #include "tests/cli_run.hpp"
 #include "tests/temp_file.hpp"
@@ -38,8 +38,6 @@ struct PaperStoreFile {
     db.exec(sql);
   }
 };
-
-bool close(double a, double b) { return a == b || std::abs(a - b) <= 1e-15 * std::max(std::abs(a), std::abs(b)); }
 
 }  // namespace
 
@@ -70,9 +68,9 @@ TEST_SUITE("tools/query") {
       CAPTURE(key);
       CHECK(contains(r.out, key));
     }
-    CHECK(close(json_value(r.out, "probability_per_approach"), 0.401));
-    CHECK(close(json_value(r.out, "unassessed_probability"), 0.011));
-    CHECK(close(json_value(r.out, "frequency_per_year"), 100.25));
+    CHECK(near_equal(json_value(r.out, "probability_per_approach"), 0.401));
+    CHECK(near_equal(json_value(r.out, "unassessed_probability"), 0.011));
+    CHECK(near_equal(json_value(r.out, "frequency_per_year"), 100.25));
     CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 1);
   }
 
@@ -80,7 +78,7 @@ TEST_SUITE("tools/query") {
     const PaperStoreFile s("cli_query_nm");
     const Run r = run_offrisk("query " + s.file.path + " --json --near-miss-counts no");
     REQUIRE(r.status == 0);
-    CHECK(close(json_value(r.out, "probability_per_approach"), 0.0115));
+    CHECK(near_equal(json_value(r.out, "probability_per_approach"), 0.0115));
     CHECK(contains(r.out, "\"near_miss_counts\": false"));
     CHECK(run_offrisk("query " + s.file.path + " --near-miss-counts maybe").status == 2);
   }
@@ -94,7 +92,7 @@ TEST_SUITE("tools/query") {
     REQUIRE(a.status == 0);
     REQUIRE(b.status == 0);
     CHECK(a.out == b.out);
-    CHECK(close(json_value(a.out, "probability_per_approach"), 0.406));
+    CHECK(near_equal(json_value(a.out, "probability_per_approach"), 0.406));
     const Run unchanged = run_offrisk("query " + set.file.path + " --json");
     CHECK(unchanged.out != a.out);
   }
@@ -138,7 +136,7 @@ TEST_SUITE("tools/query") {
     REQUIRE(j.status == 0);
     CHECK(contains(j.out, "\"sweep\": \"failure.engine\""));
     CHECK(contains(j.out, "{\"value\": 0.01, \"probability_per_approach\": "));
-    CHECK(close(json_value(j.out.substr(j.out.find("\"value\": 0.01")), "probability_per_approach"), 0.401));
+    CHECK(near_equal(json_value(j.out.substr(j.out.find("\"value\": 0.01")), "probability_per_approach"), 0.401));
     const Run t = run_offrisk("query " + s.file.path + " --sweep failure.engine=0:0.02:3");
     REQUIRE(t.status == 0);
     CHECK(contains(t.out, "failure.engine [-]"));
