@@ -41,13 +41,12 @@ std::vector<EventCaseRow> read_event_cases(Database& db, std::int64_t campaign_i
                "       o.impact_normal_speed_mps, o.impact_energy_J, "
                "       o.near_miss_time_s, o.near_miss_x_m, o.near_miss_y_m, o.near_miss_speed_mps, "
                "       o.near_miss_normal_speed_mps, o.near_miss_energy_J "
-               "FROM outcome o JOIN run_case c USING (case_key) "
+               "FROM outcome o JOIN leaf_case c USING (case_key) "
                "JOIN environment_cell e ON e.cell_id = c.cell_id "
                "LEFT JOIN failure_type f ON f.campaign_id = c.campaign_id AND f.name = c.failure "
                "LEFT JOIN failure_position p ON p.campaign_id = c.campaign_id AND p.failure = c.failure "
                "                            AND p.position_index = c.position_index "
                "WHERE c.campaign_id = ?1 AND o.status IN ('collision', 'near_miss') "
-               "  AND NOT EXISTS (SELECT 1 FROM environment_cell k WHERE k.parent_cell_id = e.cell_id) "
                "ORDER BY c.case_key");
   st.bind(1, campaign_id);
   std::vector<EventCaseRow> rows;

@@ -40,8 +40,9 @@ struct EventCaseRow {
   std::optional<engine::Impact> near_miss;                   ///< first entry of the domain
 };
 
-/// The collisions and near misses of the campaign's leaf cells (the cells that enter P;
-/// a cell refined into children is left out), ordered by case_key.
+/// The collisions and near misses of the Cases that enter P (the view leaf_case: neither
+/// in a cell refined into children nor at a position its cell refines), ordered by
+/// case_key.
 std::vector<EventCaseRow> read_event_cases(Database& db, std::int64_t campaign_id);
 
 }  // namespace offrisk::db

@@ -84,6 +84,24 @@ TEST_SUITE("db/report_reader") {
     CHECK(events[0].case_key == testing::kNearMissKey);
   }
 
+  TEST_CASE("a run at a failure position its cell refines is not among the runs that enter P") {
+    testing::TempFile file("report_refined_position");
+    testing::write_report_store(file.path, OFFRISK_SOURCE_DIR, false);
+    db::Database store(file.path);
+    const std::int64_t id = db::read_campaign(store)->campaign_id;
+    db::Statement cell(store, "SELECT cell_id FROM run_case WHERE case_key = ?1");
+    cell.bind(1, std::string_view(testing::kCollisionKey));
+    REQUIRE(cell.step());
+    // engine@300m (the collision's position) bisected; the collision's cell runs the child,
+    // which carries that position's probability from now on (the leaf_case view)
+    db::FailurePositionRow child{engine::FailureType::kEngine, 2, 250.0, 0.25, 1, 2, 200.0, 300.0};
+    db::insert_failure_positions(store, id, {child});
+    db::insert_run_cases(store, id, {{"00000000000000e0", cell.column_int64(0), engine::FailureType::kEngine, 2, 250.0, 2}});
+    const std::vector<db::EventCaseRow> events = db::read_event_cases(store, id);
+    REQUIRE(events.size() == 1);
+    CHECK(events[0].case_key == testing::kNearMissKey);
+  }
+
   TEST_CASE("an empty store has no campaign") {
     testing::TempFile file("report_empty");
     db::Database store(file.path);
