@@ -303,7 +303,7 @@ Proposal propose(const RefineTable& t, const RefineOptions& o) {
   }
 
   // the children of every split position: existing ones (split in another cell before), or new
-  std::vector<std::vector<int>> added(t.failures.size());  // new positions per failure, in order
+  std::vector<int> added(t.failures.size(), 0);  // new positions per failure so far
   std::map<std::pair<int, int>, std::array<int, 2>> kids;  // (failure, position) -> children
   for (const auto& [e, f, k] : pos_split) {
     const auto key = std::make_pair(f, k);
@@ -325,8 +325,7 @@ Proposal propose(const RefineTable& t, const RefineOptions& o) {
       n.at_distance_m = 0.5 * (n.span_m.lower + n.span_m.upper);
       n.probability = 0.5 * parent.probability;  // uniform within the interval: exact halves
       ids[static_cast<std::size_t>(half)] =
-          static_cast<int>(rf.positions.size() + added[static_cast<std::size_t>(f)].size());
-      added[static_cast<std::size_t>(f)].push_back(static_cast<int>(p.positions.size()));
+          static_cast<int>(rf.positions.size()) + added[static_cast<std::size_t>(f)]++;
       p.positions.push_back({f, n});
     }
     kids[key] = ids;

@@ -24,8 +24,6 @@ extern "C" void on_sigint(int) { g_interrupted.store(true); }
 
 }  // namespace
 
-bool interrupted() { return g_interrupted.load(); }
-
 RunStats run_into_store(db::Database& store, const scenarios::Campaign& c, const risk::Matrix& m,
                         const std::vector<std::size_t>& todo, std::size_t done_before, std::size_t total,
                         unsigned threads, std::size_t batch) {

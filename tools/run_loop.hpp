@@ -26,7 +26,4 @@ RunStats run_into_store(db::Database& store, const scenarios::Campaign& c, const
                         const std::vector<std::size_t>& todo, std::size_t done_before, std::size_t total,
                         unsigned threads, std::size_t batch);
 
-/// Whether Ctrl-C has been pressed since the handler was installed.
-bool interrupted();
-
 }  // namespace offrisk::tools
