@@ -57,8 +57,8 @@ void read_cells(Database& db, std::int64_t campaign_id, risk::RiskTable& t) {
     c.probability = st.column_double(8);
     t.cells.push_back(c);
   }
-  // a parent is no leaf; done here, as a NOT EXISTS per cell would scan the table per cell
-  // (parent_cell_id has no index)
+  // a parent is no leaf; marked here from the parents read with the cells, rather than
+  // by a NOT EXISTS probe per cell
   for (const std::int64_t p : parents) {
     const auto it = std::lower_bound(t.cells.begin(), t.cells.end(), p,
                                      [](const risk::RiskCell& c, std::int64_t id) { return c.cell_id < id; });

@@ -1,6 +1,6 @@
 // Formatting of the risk numbers (risk/query.hpp) and of what-if sweeps (risk/what_if.hpp):
 // the terminal summary and the JSON of `offrisk query` (cli.md). Pure functions (fmt), no
-// I/O; the HTML report reuses risk_json().
+// I/O.
 #pragma once
 #include <string>
 #include <vector>

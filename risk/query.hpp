@@ -114,7 +114,7 @@ struct QueryOptions {
 };
 
 struct Contribution {
-  std::string label;         ///< "engine", "none"; "engine@1000m"; "wind 305deg" ...
+  std::string label;         ///< "engine", "none"; "engine@1000m"; "wind from 305deg" ...
   double probability = 0.0;  ///< its part of P [-]
   double fraction = 0.0;     ///< probability / P [-]
 };

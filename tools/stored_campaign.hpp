@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "db/database.hpp"
-#include "db/refinement.hpp"
+#include "db/store.hpp"
 #include "scenarios/campaign_file.hpp"
 
 namespace offrisk::tools {
