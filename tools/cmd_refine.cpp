@@ -23,6 +23,7 @@
 #include <fmt/format.h>
 
 #include "db/database.hpp"
+#include "db/key_index.hpp"
 #include "db/refinement.hpp"
 #include "db/risk_reader.hpp"
 #include "db/schema.hpp"
@@ -106,7 +107,11 @@ void refine(const RefineFlags& o) {
       if (!s.table.cases[i].status) todo.push_back(i);
     if (!todo.empty()) {
       risk::Matrix stored_keys = m;  // under --force the stored keys, not this program's
-      for (std::size_t i = 0; i < m.cases.size(); ++i) stored_keys.cases[i].key = std::stoull(s.case_keys[i], nullptr, 16);
+      for (std::size_t i = 0; i < m.cases.size(); ++i) {
+        const auto key = db::case_key_value(s.case_keys[i]);
+        if (!key) throw std::runtime_error(fmt::format("{}: case key '{}' is not 16 hex digits", o.store, s.case_keys[i]));
+        stored_keys.cases[i].key = *key;
+      }
       last_stats = run_into_store(store, c, stored_keys, todo, m.cases.size() - todo.size(), m.cases.size(), o.threads, o.batch);
       runs += static_cast<long long>(last_stats.ran);
       if (last_stats.interrupted) throw CampaignIncomplete("interrupted: the round is incomplete; refine again to finish it");
