@@ -40,6 +40,11 @@ std::size_t next(std::size_t i, std::size_t n) noexcept { return i + 1 == n ? 0 
 
 }  // namespace
 
+double wrap_360_deg(double deg) noexcept {
+  const double w = std::fmod(deg, 360.0);
+  return w < 0.0 ? w + 360.0 : w + 0.0;  // + 0.0 turns -0 into 0
+}
+
 double wrap_pi(double angle) noexcept {
   const double a = std::remainder(angle, 2.0 * kPi);  // in [−π, π]
   return a <= -kPi ? a + 2.0 * kPi : a;

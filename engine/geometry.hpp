@@ -41,6 +41,9 @@ struct Polygon {
 /// wrap_angle/wrap helpers elsewhere in engine/.)
 double wrap_pi(double angle) noexcept;
 
+/// Wraps a direction to [0, 360) [deg], as a compass reads it (never "-0").
+double wrap_360_deg(double deg) noexcept;
+
 /// Shoelace area [m^2]: positive for vertices running from +x towards +y (see file
 /// comment), negative for the other sense, 0 for fewer than 3 vertices.
 double signed_area(const Polygon& p) noexcept;

@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/geometry.hpp"
 #include "reports/html_escape.hpp"
 #include "reports/json.hpp"
 #include "reports/vega_specs.hpp"
@@ -97,12 +98,6 @@ std::string table(const std::vector<std::string>& head, const std::vector<std::v
   return out + "</tbody></table>\n";
 }
 
-/// A direction in [0, 360) deg as a compass reads it (the store keeps what atan2 gave for
-/// the current: -145 for 215).
-double compass_deg(double deg) {
-  const double d = std::fmod(deg, 360.0);
-  return d < 0.0 ? d + 360.0 : d;
-}
 
 std::string chart_div(const std::string& id) { return "<div class=\"chart\" id=\"" + id + "\"></div>\n"; }
 
@@ -161,9 +156,9 @@ std::string runs_section(const ReportData& d) {
     const auto& impact = run.status == engine::RunStatus::kCollision ? run.collision : run.near_miss;
     rows.push_back({html_escape(run.case_key), run.status == engine::RunStatus::kCollision ? "collision" : "near miss",
                     engine::failure_name(run.failure), "#" + opt_num(run.at_distance_m, "{:.0f}"),
-                    "#" + num(compass_deg(run.wind_from_deg), "{:.0f}"),
-                    "#" + num(compass_deg(run.waves_from_deg), "{:.0f}"),
-                    "#" + num(compass_deg(run.current_towards_deg), "{:.0f}"),
+                    "#" + num(engine::wrap_360_deg(run.wind_from_deg), "{:.0f}"),
+                    "#" + num(engine::wrap_360_deg(run.waves_from_deg), "{:.0f}"),
+                    "#" + num(engine::wrap_360_deg(run.current_towards_deg), "{:.0f}"),
                     "#" + num(run_weight(run, d.result), "{:.3g}"),
                     "#" + (impact ? num(impact->time, "{:.0f}") : "—"),
                     "#" + (impact ? num(impact->speed, "{:.2f}") : "—"),
@@ -258,8 +253,8 @@ std::string run_label(const ReportRun& run) {
   std::string failure = run.failure == engine::FailureType::kNone ? "no failure" : engine::failure_name(run.failure);
   if (run.at_distance_m) failure += fmt::format(" at {:.0f} m", *run.at_distance_m);
   return fmt::format("{}; wind from {:.0f}°, waves from {:.0f}°, current to {:.0f}°", failure,
-                     compass_deg(run.wind_from_deg), compass_deg(run.waves_from_deg),
-                     compass_deg(run.current_towards_deg));
+                     engine::wrap_360_deg(run.wind_from_deg), engine::wrap_360_deg(run.waves_from_deg),
+                     engine::wrap_360_deg(run.current_towards_deg));
 }
 
 std::string render_html_report(const ReportData& d, const ChartLibraries& lib) {

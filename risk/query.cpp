@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "engine/assert.hpp"
+#include "engine/geometry.hpp"
 
 namespace offrisk::risk {
 
@@ -40,12 +41,6 @@ struct SectorSlots {
     }
   }
 };
-
-// a direction for a label, in [0, 360) deg (the store keeps what atan2 gave, e.g. -175)
-double wrap_deg(double deg) {
-  const double w = std::fmod(deg, 360.0);
-  return w < 0.0 ? w + 360.0 : w + 0.0;  // + 0.0: no "-0"
-}
 
 // bin k holds k/10 <= v < (k+1)/10 with the edges as reported (k / 10.0, the double
 // nearest to the decimal): v·10 may round across an edge, so the guess is corrected
@@ -114,11 +109,11 @@ RiskResult evaluate(const RiskTable& t, const QueryOptions& o) {
   slot_label.push_back("none");
 
   const SectorSlots wind(t.cells, [](const RiskCell& c) { return c.wind_sector; },
-                         [](const RiskCell& c) { return fmt::format("wind from {:g}deg", wrap_deg(c.wind_from_deg)); });
+                         [](const RiskCell& c) { return fmt::format("wind from {:g}deg", engine::wrap_360_deg(c.wind_from_deg)); });
   const SectorSlots waves(t.cells, [](const RiskCell& c) { return c.wave_sector; },
-                          [](const RiskCell& c) { return fmt::format("waves from {:g}deg", wrap_deg(c.waves_from_deg)); });
+                          [](const RiskCell& c) { return fmt::format("waves from {:g}deg", engine::wrap_360_deg(c.waves_from_deg)); });
   const SectorSlots current(t.cells, [](const RiskCell& c) { return c.current_sector; },
-                            [](const RiskCell& c) { return fmt::format("current to {:g}deg", wrap_deg(c.current_towards_deg)); });
+                            [](const RiskCell& c) { return fmt::format("current to {:g}deg", engine::wrap_360_deg(c.current_towards_deg)); });
 
   // accumulators; the last entry of the failure and position sums is the reference run
   std::vector<double> by_failure(n_failures + 1, 0.0), by_slot(n_slots + 1, 0.0);

@@ -125,6 +125,15 @@ TEST_SUITE("engine/geometry") {
     CHECK(wrap_pi(-0.2) == doctest::Approx(-0.2));
   }
 
+  TEST_CASE("directions wrap to 0 up to 360 degrees as a compass reads them, never to minus zero") {
+    CHECK(wrap_360_deg(-145.0) == 215.0);  // a current stored as atan2 gave it
+    CHECK(wrap_360_deg(360.0) == 0.0);
+    CHECK(wrap_360_deg(725.0) == 5.0);
+    CHECK(wrap_360_deg(305.0) == 305.0);
+    CHECK_FALSE(std::signbit(wrap_360_deg(-0.0)));
+    CHECK_FALSE(std::signbit(wrap_360_deg(-720.0)));
+  }
+
   TEST_CASE("a circle outline circumscribes its circle") {
     const Polygon c = circle_outline(5.0, 12);
     CHECK(c.vertices.size() == 12);
