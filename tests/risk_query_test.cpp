@@ -233,11 +233,23 @@ TEST_SUITE("risk/query") {
     }
   }
 
-  TEST_CASE("the numbers do not change from one evaluation to the next") {
+  TEST_CASE("the numbers do not change from one evaluation to the next, nor with the order of the Cases beyond rounding") {
     const RiskTable t = mixed_table();
     const RiskResult a = evaluate(t), b = evaluate(t);
     CHECK(a.probability_per_approach == b.probability_per_approach);
     CHECK(a.energy_exceedance.size() == b.energy_exceedance.size());
     CHECK(a.energy_exceedance.back().probability == b.energy_exceedance.back().probability);
+
+    // the Cases as a store in another write order gives them back: the same sums, but for
+    // the rounding of their order (a few ulps of ~100 terms)
+    RiskTable reversed = t;
+    std::reverse(reversed.cases.begin(), reversed.cases.end());
+    const RiskResult r = evaluate(reversed);
+    CHECK(near_equal(r.probability_per_approach, a.probability_per_approach, 1e-13));
+    CHECK(near_equal(r.unassessed_probability, a.unassessed_probability, 1e-13));
+    for (std::size_t f = 0; f < a.sensitivities.size(); ++f)
+      CHECK(near_equal(r.sensitivities[f].dP_dp, a.sensitivities[f].dP_dp, 1e-13));
+    REQUIRE(r.energy_exceedance.size() == a.energy_exceedance.size());
+    CHECK(near_equal(r.energy_exceedance.front().probability, a.energy_exceedance.front().probability, 1e-13));
   }
 }
