@@ -1,28 +1,10 @@
 // The readers of report_reader.hpp.
 #include "db/report_reader.hpp"
 
-#include <limits>
-
-#include <fmt/format.h>
+#include "db/columns.hpp"
 
 namespace offrisk::db {
 namespace {
-
-// NULL in a quantity that is not optional is how SQLite stored a NaN (db/README.md)
-double real_or_nan(const Statement& st, int column) {
-  return st.column_is_null(column) ? std::numeric_limits<double>::quiet_NaN() : st.column_double(column);
-}
-
-std::optional<engine::Impact> impact_at(const Statement& st, int first) {
-  if (st.column_is_null(first)) return std::nullopt;  // NULL time: it did not happen
-  engine::Impact i;
-  i.time = st.column_double(first);
-  i.point_n = {real_or_nan(st, first + 1), real_or_nan(st, first + 2)};
-  i.speed = real_or_nan(st, first + 3);
-  i.normal_speed = real_or_nan(st, first + 4);
-  i.energy = real_or_nan(st, first + 5);
-  return i;
-}
 
 std::optional<int> optional_int(const Statement& st, int column) {
   if (st.column_is_null(column)) return std::nullopt;
@@ -53,14 +35,8 @@ std::vector<EventCaseRow> read_event_cases(Database& db, std::int64_t campaign_i
   while (st.step()) {
     EventCaseRow r;
     r.case_key = st.column_text(0);
-    const std::string status = st.column_text(1);
-    r.status = status == "collision" ? engine::RunStatus::kCollision : engine::RunStatus::kNearMiss;
-    const std::string failure = st.column_text(2);
-    const auto type = engine::failure_from_name(failure);
-    if (!type)
-      throw DbError(fmt::format("unknown failure '{}' (known: none, {}) -- in: run_case.failure", failure,
-                                engine::failure_names()));
-    r.failure = *type;
+    r.status = status_from_name(st.column_text_view(1));
+    r.failure = failure_from_column(st.column_text(2));
     r.position_index = optional_int(st, 3);
     r.at_distance_m = st.column_optional_double(4);
     r.round = static_cast<int>(st.column_int64(5));
@@ -75,8 +51,8 @@ std::vector<EventCaseRow> read_event_cases(Database& db, std::int64_t campaign_i
     r.position_probability = st.column_optional_double(14);
     r.failure_time_s = st.column_optional_double(15);
     r.end_time_s = real_or_nan(st, 16);
-    r.collision = impact_at(st, 17);
-    r.near_miss = impact_at(st, 23);
+    r.collision = read_impact(st, 17);
+    r.near_miss = read_impact(st, 23);
     rows.push_back(std::move(r));
   }
   return rows;

@@ -2,7 +2,6 @@
 #include "db/risk_reader.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
 #include <memory>
 #include <string>
@@ -13,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "db/columns.hpp"
 #include "db/huge_pages.hpp"
 #include "db/key_index.hpp"
 
@@ -24,18 +24,7 @@ using engine::RunStatus;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-double real_or_nan(const Statement& st, int column) {
-  return st.column_is_null(column) ? kNaN : st.column_double(column);
-}
 
-// the status of a name (string_view: no copy per row); the list is short and a row's
-// status is found in a few comparisons
-RunStatus status_from_name(std::string_view name) {
-  for (RunStatus st : {RunStatus::kAbortedClear, RunStatus::kConnected, RunStatus::kTimeout, RunStatus::kNearMiss,
-                       RunStatus::kCollision, RunStatus::kDiverged})
-    if (name == engine::status_name(st)) return st;
-  throw DbError(fmt::format("unknown status '{}' -- in: outcome.status", name));
-}
 
 void read_cells(Database& db, std::int64_t campaign_id, risk::RiskTable& t) {
   Statement st(db,

@@ -29,11 +29,6 @@ std::string placeholders(int n) {
   return s;
 }
 
-// a REAL that is not optional in the engine: NULL is how SQLite stored a NaN
-double real_or_nan(const Statement& st, int column) {
-  return st.column_is_null(column) ? kNaN : st.column_double(column);
-}
-
 // Outcome::reason is a `const char*` to a static sentence; a reason read back points into
 // this append-only set (std::set nodes never move), one copy per distinct sentence
 const char* intern_reason(std::string_view text) {
@@ -80,7 +75,13 @@ void bind_impact(Statement& st, int first, const std::optional<engine::Impact>& 
       .bind(first + 5, impact->energy);
 }
 
-// reads the six impact columns from column first on; NULL time: no impact
+
+}  // namespace
+
+double real_or_nan(const Statement& st, int column) {
+  return st.column_is_null(column) ? kNaN : st.column_double(column);
+}
+
 std::optional<engine::Impact> read_impact(const Statement& st, int first) {
   if (st.column_is_null(first)) return std::nullopt;
   engine::Impact impact;
@@ -92,9 +93,7 @@ std::optional<engine::Impact> read_impact(const Statement& st, int first) {
   return impact;
 }
 
-}  // namespace
-
-RunStatus status_from_name(const std::string& name) {
+RunStatus status_from_name(std::string_view name) {
   for (RunStatus s : {RunStatus::kConnected, RunStatus::kAbortedClear, RunStatus::kNearMiss,
                       RunStatus::kCollision, RunStatus::kDiverged, RunStatus::kTimeout})
     if (name == engine::status_name(s)) return s;
