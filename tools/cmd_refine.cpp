@@ -112,7 +112,7 @@ void refine(const RefineFlags& o) {
         if (!key) throw std::runtime_error(fmt::format("{}: case key '{}' is not 16 hex digits", o.store, s.case_keys[i]));
         stored_keys.cases[i].key = *key;
       }
-      last_stats = run_into_store(store, c, stored_keys, todo, m.cases.size() - todo.size(), m.cases.size(), o.threads, o.batch);
+      last_stats = run_into_store(store, c, stored_keys, todo, o.threads, o.batch);
       runs += static_cast<long long>(last_stats.ran);
       if (last_stats.interrupted) throw CampaignIncomplete("interrupted: the round is incomplete; refine again to finish it");
       continue;  // read the outcomes back

@@ -159,7 +159,7 @@ void run_campaign(const RunOptions& o) {
   db::Database& store = *opened;
   const std::size_t done = m.cases.size() - todo.size();
 
-  const RunStats r = run_into_store(store, c, m, todo, done, m.cases.size(), o.threads, o.batch);
+  const RunStats r = run_into_store(store, c, m, todo, o.threads, o.batch);
   const std::size_t ran = r.ran, failed = r.failed, collisions = r.collisions, near_misses = r.near_misses;
   const double wall = r.wall_s;
   const unsigned threads = r.threads;

@@ -25,8 +25,8 @@ extern "C" void on_sigint(int) { g_interrupted.store(true); }
 }  // namespace
 
 RunStats run_into_store(db::Database& store, const scenarios::Campaign& c, const risk::Matrix& m,
-                        const std::vector<std::size_t>& todo, std::size_t done_before, std::size_t total,
-                        unsigned threads, std::size_t batch) {
+                        const std::vector<std::size_t>& todo, unsigned threads, std::size_t batch) {
+  const std::size_t total = m.cases.size(), done_before = total - todo.size();
   RunStats s;
   s.threads = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, s.threads);
@@ -54,7 +54,7 @@ RunStats run_into_store(db::Database& store, const scenarios::Campaign& c, const
       const double eta = rate > 0.0 ? static_cast<double>(todo.size() - s.ran) / rate : 0.0;
       std::string bar;  // a live bar on a terminal; a plain line every few seconds in a log
       if (tty) {
-        const std::size_t width = 30, filled = width * std::min(done_before + s.ran, total) / std::max<std::size_t>(total, 1);
+        const std::size_t width = 30, filled = width * (done_before + s.ran) / std::max<std::size_t>(total, 1);
         bar = "\r[" + std::string(filled, '#') + std::string(width - filled, ' ') + "] ";
       }
       std::fprintf(stderr, "%s%zu/%zu runs (%zu done before), %.1f runs/s, ETA %.0f s, %zu collisions, %zu near misses%s",

@@ -21,9 +21,9 @@ struct RunStats {
 
 /// Runs the Cases of m at todo (indices into m.cases) into store, batch Cases per
 /// committed transaction, on threads worker threads (0: all cores). Progress lines count
-/// done_before + this time's runs out of total. Installs the SIGINT handler.
+/// the Cases of m done (those not in todo, then this time's runs) out of all of m's. todo
+/// holds distinct indices. Installs the SIGINT handler.
 RunStats run_into_store(db::Database& store, const scenarios::Campaign& c, const risk::Matrix& m,
-                        const std::vector<std::size_t>& todo, std::size_t done_before, std::size_t total,
-                        unsigned threads, std::size_t batch);
+                        const std::vector<std::size_t>& todo, unsigned threads, std::size_t batch);
 
 }  // namespace offrisk::tools
