@@ -114,14 +114,15 @@ TEST_SUITE("tools/query") {
   }
 
   TEST_CASE("a missing store or a file that is not one exits with status 2 and creates nothing") {
-    const TempFile missing("cli_query_missing");
+    const TempFile missing("cli_query_missing"), out_dir("cli_query_missing_csv");
     for (const char* cmd : {"query ", "export "}) {
       CAPTURE(cmd);
-      const Run r = run_offrisk(std::string(cmd) + missing.path + (cmd[0] == 'e' ? " --dir /tmp" : ""));
+      const Run r = run_offrisk(std::string(cmd) + missing.path + (cmd[0] == 'e' ? " --dir " + out_dir.path : ""));
       CHECK(r.status == 2);
       CHECK(contains(r.err, "no such file"));
       CHECK_FALSE(std::filesystem::exists(missing.path));
       CHECK_FALSE(std::filesystem::exists(missing.path + "-wal"));
+      CHECK_FALSE(std::filesystem::exists(out_dir.path));  // no CSV directory either
     }
     const TempFile text("cli_query_text");
     std::ofstream(text.path) << "not a store\n";
