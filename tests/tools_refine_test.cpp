@@ -102,6 +102,9 @@ TEST_SUITE("tools/refine") {
     CHECK(keys(db.path, "WHERE round = 2").size() == added);
     CHECK(count(db.path, "SELECT count(*) FROM outcome") == static_cast<std::int64_t>(after.size()));
     CHECK(count(db.path, "SELECT count(*) FROM outcome WHERE status = 'collision'") >= 1);  // not run again
+    CHECK(count(db.path, "SELECT count(*) FROM outcome WHERE status = 'collision' AND case_key = (SELECT case_key "
+                         "FROM run_case WHERE failure = 'engine' AND position_index = 1 AND round = 1 ORDER BY "
+                         "cell_id LIMIT 1)") == 1);  // kCollide's own Case kept its stored outcome
     CHECK(count(db.path, "SELECT cases_added FROM round WHERE round = 2") == static_cast<std::int64_t>(added));
     CHECK(count(db.path, "SELECT count(*) FROM round WHERE probability_per_approach IS NULL") == 0);
     // the query shows P by round, as JSON and as a table
