@@ -5,9 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <utility>
-
-#include <fmt/format.h>
 
 #include "engine/failure.hpp"
 #include "reports/json.hpp"
