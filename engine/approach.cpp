@@ -84,6 +84,14 @@ void start_run(const ApproachModel& m, const ApproachCase& c, Run& run, Outcome&
     run.ap.last_direction = run.ap.telegraph > stop ? 1 : (run.ap.telegraph < stop ? -1 : 0);
   }
   run.n_tugs = static_cast<int>(std::min<std::size_t>(m.tugs.size(), kMaxTugs));
+  // a stern tug made fast lies astern on its towline, the way it will pull: neither it nor
+  // the mooring master's first order swings it round from ahead
+  for (int i = 0; i < run.n_tugs; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (!on_towline(m.tugs[k].attachment)) continue;
+    run.tugs[k].direction = kPi;
+    run.ap.tug[k].direction = kPi;
+  }
   if (run.phase == Phase::kDeparture) run.hawser.connected = false;  // let go at t = 0
   out.min_distance = std::numeric_limits<double>::infinity();
   run.last_distance = -std::numeric_limits<double>::infinity();

@@ -9,7 +9,8 @@
 // the tanker's bow to the connection point. The required speed u_ref(d) is a table.
 // Events: the tugs are made fast when d <= tug_fast_distance; the hawser is connected when
 // the bow is within connect_tolerance of the connection point and the speed over ground
-// below connect_speed, with the hawser not yet stretched; then the tanker is held for
+// below connect_speed, with the hawser at most slightly stretched (its tension made fast
+// there no more than connect_max_tension, what the pick-up winch can heave in); then the tanker is held for
 // hold_duration (speed zero, never closer than the connection point) while the hawser
 // tension is recorded; a hawser break ends the hold (no position is asked for along the track then: the tanker lies where the
 // stern tug's hold-back balances the hawser). A departure starts connected at the connection point, lets go the hawser and
@@ -28,7 +29,8 @@
 // The run, phase by phase:
 //   approach    from start_distance along the track at u_ref(d), the tugs made fast at
 //               tug_fast_distance; a failure may strike at its distance or time.
-//   connection  bow within connect_tolerance, slower than connect_speed, hawser slack:
+//   connection  bow within connect_tolerance, slower than connect_speed, hawser slack or
+//               taking no more than connect_max_tension:
 //               the hawser is made fast and the hold begins.
 //   hold        hold_duration on the hawser, never closer than the connection point; the
 //               run ends `connected` (also when the hawser breaks).
@@ -84,6 +86,7 @@ struct ApproachScenario {
   double tug_fast_distance = 0.0;  ///< tugs made fast when d <= this [m]
   double connect_tolerance = 0.0;  ///< bow within this of the connection point [m]
   double connect_speed = 0.0;      ///< and speed over ground below this [m/s]
+  double connect_max_tension = 0.0;  ///< and the hawser, made fast there, would pull no more than this [N]
   double hold_duration = 0.0;      ///< [s]
   double depart_distance = 0.0;    ///< departure ends clear at this d [m]
   double depart_speed = 0.0;       ///< astern speed asked for when departing [m/s], > 0

@@ -69,12 +69,14 @@ void call_off(const ApproachScenario& sc, const Look& k, Run& run, Outcome& out)
 // ---------------------------------------------------------------------------------------
 // the phase transitions
 
-// approach -> hold: connect with the bow near the point, slow, and the hawser not yet
-// stretched
+// approach -> hold: connect with the bow near the point, slow, and the hawser not
+// stretched beyond what the pick-up winch heaves in
 void connect_when_ready(const ApproachModel& m, const Look& k, Run& run, Outcome& out) noexcept {
   const ApproachScenario& sc = m.scenario;
+  // the crew heave the hawser in with the pick-up winch: slack, or only a little stretched
   const bool slack =
-      !m.hawser || chock_distance(run.s.x, m.bow_chock_b, run.placed.hawser_point_n) <= m.hawser->length;
+      !m.hawser || hawser_tension(*m.hawser, chock_distance(run.s.x, m.bow_chock_b, run.placed.hawser_point_n)) <=
+                       sc.connect_max_tension;
   if (run.phase == Phase::kApproach && (k.bow - run.tr.point).norm() <= sc.connect_tolerance &&
       k.speed_over_ground <= sc.connect_speed && slack) {
     run.phase = Phase::kHold;

@@ -28,7 +28,8 @@ double hysteretic(double wanted, double present, double step, double band) {
 double hysteretic_angle(double wanted, double present, double step, double band) {
   const double diff = wrap_pi(wanted - present);
   if (step > 0.0 && std::abs(diff) <= (0.5 + band) * step) return present;
-  return wrap_pi(round_to(wrap_pi(wanted), step));
+  const double order = wrap_pi(round_to(wrap_pi(wanted), step));
+  return std::abs(wrap_pi(order - present)) < 1e-9 ? present : order;  // ±180° (and its rounding) is one bearing
 }
 
 // the relative flow the hull sees in state x
@@ -97,7 +98,10 @@ double order_tugs(const AutopilotParams& p, const AutopilotInput& in, const Brid
       const double share = aft_bp > 0.0 ? t.bollard_pull / aft_bp : 0.0;
       // within its band: the engine is eased (engine_want) rather than the tug driven to its limit
       const double top = std::max(holdback, p.stern_tug_max_fraction * t.bollard_pull);
-      fx = in.holding ? -holdback : -std::clamp(pull_needed * share, holdback, top);
+      // during a kick ahead for speed the tug keeps its pull: the kick's impulse is the point
+      const double kick_pull = s.tug[k].force * std::cos(s.tug[k].direction - in.heading_off_track);
+      fx = in.time < s.kick_until && !s.kick_for_heading ? std::min(kick_pull, -holdback)
+                                                          : -std::clamp(pull_needed * share, holdback, top);
     }
     // the slow yaw moment, shared by bollard pull times lever: N = x_a Y - y_a X
     if (t.attachment != TugAttachment::kAlongside && lateral_weight > 0.0 && t.attach_b.x() != 0.0) {
@@ -130,7 +134,9 @@ double order_tugs(const AutopilotParams& p, const AutopilotInput& in, const Brid
       const bool other = side != 0 && want != 0 && want != side;
       const bool strong = !in.holding && std::abs(fy) >= p.tug_side_change_fraction * t.bollard_pull;
       if (!(other && strong)) s.side_change_since[k] = in.time;
-      if (other && (!strong || in.time - s.side_change_since[k] < p.side_change_dwell)) direction = kPi;
+      if (other && (!strong || in.time - s.side_change_since[k] < p.side_change_dwell)) {
+        direction = std::abs(wrap_pi(now.direction - kPi)) < 1e-9 ? now.direction : kPi;
+      }
     }
     // the force that gives the pull astern along that direction (or the lateral pull)
     const double c = std::cos(direction - to_order);
@@ -139,7 +145,30 @@ double order_tugs(const AutopilotParams& p, const AutopilotInput& in, const Brid
     force = std::clamp(force, 0.0, tug_available_force(t, direction - to_order, speed_water, in.env.hs));
     force = hysteretic(force, now.force, p.tug_force_step * t.bollard_pull, p.order_dead_band);
     if (force == 0.0) direction = now.direction;  // an idle tug keeps its station
+    // the take-back rule: within its dwell a force (or a bearing) moves on only the way it went
+    const double force_way = force > now.force ? 1.0 : (force < now.force ? -1.0 : 0.0);
+    const double turn = wrap_pi(direction - now.direction);
+    const double turn_way = turn > 0.0 ? 1.0 : (turn < 0.0 ? -1.0 : 0.0);
+    // (a trim taken back: at most take_back_steps; a larger change of mind is an order, not a trim)
+    const double force_back = p.take_back_steps * p.tug_force_step * t.bollard_pull;
+    const double turn_back = p.take_back_steps * p.tug_direction_step;
+    if (force_way * s.tug_force_way[k] < 0.0 && in.time - s.tug_force_moved[k] <= p.take_back_dwell &&
+        std::abs(force - now.force) <= force_back + 1e-9) {
+      force = now.force;
+    }
+    if (turn_way * s.tug_turn_way[k] < 0.0 && in.time - s.tug_turn_moved[k] <= p.take_back_dwell &&
+        std::abs(turn) <= turn_back + 1e-9) {
+      direction = now.direction;
+    }
     if (in.time - s.last_tug[k] >= p.tug_interval && (force != now.force || direction != now.direction)) {
+      if (force != now.force) {
+        s.tug_force_way[k] = force_way;
+        s.tug_force_moved[k] = in.time;
+      }
+      if (direction != now.direction) {
+        s.tug_turn_way[k] = turn_way;
+        s.tug_turn_moved[k] = in.time;
+      }
       s.tug[k] = {force, direction};
       s.last_tug[k] = in.time;
     }
@@ -241,6 +270,29 @@ int engine_want(const AutopilotParams& p, const AutopilotInput& in, const Bridge
   return 0;
 }
 
+// The kick ahead for speed (autopilot.hpp, item 4): its duration [s], or 0 for none now.
+double speed_kick(const AutopilotParams& p, const AutopilotInput& in, const Bridge& b, const AutopilotState& s) {
+  const int stop = telegraph_index(Telegraph::kStop);
+  if (in.holding || p.kick_step <= 0 || s.telegraph != stop || in.time - s.last_speed_kick < p.speed_kick_interval ||
+      in.time - s.last_engine < p.engine_interval || -in.error[3] < speed_gate(p, in)) {
+    return 0.0;
+  }
+  const int n = in.tugs_fast ? std::min(in.n_tugs, kMaxTugs) : 0;
+  double lo = 0.0, hi = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const Tug& t = in.tugs[i];
+    if (!pulls_aft(t.attachment) || (in.tug_states && in.tug_states[i].failed)) continue;
+    lo += std::min(p.stern_tug_holdback, t.bollard_pull);
+    hi += p.stern_tug_max_fraction * t.bollard_pull;
+  }
+  // only with the tug already down to its hold-back, and dead slow ahead beyond its band
+  const double x_dsa = b.engine_x(stop + 1);
+  if (hi <= lo || b.engine_x(stop) - s.surge_demand > lo || x_dsa - s.surge_demand <= hi) return 0.0;
+  // the tug keeps its hold-back through the kick (order_tugs)
+  const double momentum = b.v->mass_matrix(0, 0) * -in.error[3];
+  return std::clamp(momentum / (x_dsa - lo), p.kick_duration, p.speed_kick_max);
+}
+
 }  // namespace
 
 void decide(const AutopilotParams& p, const AutopilotDesign& d, const AutopilotInput& in,
@@ -314,8 +366,11 @@ void decide(const AutopilotParams& p, const AutopilotDesign& d, const AutopilotI
     s.kick_until = in.time + p.kick_duration;
     s.last_kick = s.last_engine = in.time;
     s.last_rudder = -1e9;
+    s.kick_for_heading = true;
   }
-  if (in.time < s.kick_until) delta = std::copysign(v.rudder.max_angle, -in.error[2] * (lever > 0.0 ? 1.0 : -1.0));
+  if (in.time < s.kick_until && s.kick_for_heading) {
+    delta = std::copysign(v.rudder.max_angle, -in.error[2] * (lever > 0.0 ? 1.0 : -1.0));
+  }
   delta = hysteretic(delta, s.rudder, p.rudder_step, p.rudder_dead_band);
   if (in.time - s.last_rudder >= p.rudder_interval && delta != s.rudder) {
     s.rudder = delta;
@@ -330,7 +385,17 @@ void decide(const AutopilotParams& p, const AutopilotDesign& d, const AutopilotI
     return;
   }
 
-  // engine: the trim, moved one step when the want has lasted its dwell
+  // engine: a kick ahead for speed, or the trim moved one step when the want has lasted its dwell
+  const double kick = speed_kick(p, in, b, s);
+  if (kick > 0.0) {
+    s.kick_return = s.telegraph;
+    s.telegraph = stop + 1;
+    s.kick_until = in.time + kick;
+    s.last_speed_kick = s.last_engine = in.time;
+    s.kick_for_heading = false;
+    s.engine_want = 0;
+    return;
+  }
   const int want = engine_want(p, in, b, s);
   if (want != s.engine_want) {
     s.engine_want = want;

@@ -29,6 +29,13 @@
 //      yaw moment maximum) it is left midships instead of parked hard over, and when the
 //      tugs cannot hold the heading either the master gives a kick ahead (kick_step for
 //      kick_duration, at most once per kick_interval, the tug easing its pull astern).
+//    - speed, when the engine is stopped, the stern tug is down to its hold-back and the
+//      ship is still too slow, but even dead slow ahead would outpull the tug's band (a
+//      VLCC's dead slow ahead is some 100 t at a creep, more than a stern tug holds): a
+//      kick ahead for speed, dead slow ahead for the time that gives the momentum missing,
+//      tau = (m + m_x) (u_ref - u) / (X_dsa - P_hold) with the tug keeping its pull (the
+//      hold-back P_hold) through the kick, within [kick_duration, speed_kick_max], at most once per speed_kick_interval.
+//      That is how a master closes the last cables on a tanker held back by a tug.
 //    - a tug on a towline (stern, centre lead aft) is ordered a bearing from the track, not
 //      from the ship's head: the tug stays where it is while the tanker yaws, so its pull
 //      along the track restores the heading (approach.cpp turns the order into b each step).
@@ -40,6 +47,10 @@
 //    tug_direction_step. Every discrete order has hysteresis: it changes only when the
 //    wanted setting is more than (1/2 + order_dead_band) of a step from the present one,
 //    and then only when that actuator's minimum interval has passed since its last order.
+//    A trim of a tug's order is not taken back within take_back_dwell of giving it: its
+//    force (or its bearing) moves back the way it came by take_back_steps or less only
+//    after that (a tug master asked for "pull 20 %" and then "back to 18 %" a minute later
+//    is being hunted); further the same way, or a larger change of mind, at once.
 // Pure functions over plain structs; decide() allocates nothing.
 #pragma once
 #include <array>
@@ -72,7 +83,7 @@ struct AutopilotParams {
   double hold_tug_max_angle = 0.0;        ///< the same while holding [rad]
   double tug_side_change_fraction = 0.0;  ///< a stern tug is sent to the other quarter only for more lateral pull than this x BP [-]
   double surge_filter_time = 60.0;        ///< low-pass time constant of the surge demand: the speed loop is slower than the track loop [s]
-  double tug_yaw_filter_time = 120.0;     ///< low-pass time constant of the yaw moment given to the tugs [s]
+  double tug_yaw_filter_time = 45.0;      ///< low-pass time constant of the yaw moment given to the tugs [s]
   double tug_yaw_dead_zone = 0.1;         ///< yaw moment the tugs are not asked for, x max yaw moment [-]
   double rudder_dead_band = 0.2;          ///< the same for the rudder, the fine and quick actuator [steps]
   double tug_direction_dead_band = 1.0;   ///< the same for a tug's direction: a new bearing only for 1.5 steps off [steps]
@@ -83,11 +94,15 @@ struct AutopilotParams {
   double rudder_min_moment_fraction = 0.05;  ///< rudder left midships when its yaw moment capacity is below this x max yaw moment [-]
   double rudder_min_inflow = 0.5;         ///< inflow speed below which the rudder's inflow angle is faded out [m/s]
   double side_change_dwell = 180.0;       ///< ... and only when it has been wanted there this long [s]
+  double take_back_dwell = 180.0;         ///< a tug's trim is not taken back (its force or bearing moved back the way it came) sooner than this [s]
+  double take_back_steps = 2.0;           ///< ... a trim being a move of at most this many steps [steps]
   double hold_closing_speed = 0.05;       ///< held on the hawser, the engine goes astern only while closing faster than this [m/s]
   int kick_step = 2;                      ///< telegraph steps above stop of a kick ahead (2: slow ahead) [-]; 0: no kicks
   double kick_duration = 30.0;            ///< [s]
   double kick_interval = 1800.0;          ///< least time between kicks [s] (a kick is an A -> B -> A order)
   double kick_heading_error = 5.0 * kDeg; ///< a kick is given only for a heading error above this [rad]
+  double speed_kick_interval = 900.0;     ///< least time between kicks ahead for speed [s]
+  double speed_kick_max = 150.0;          ///< longest kick ahead for speed [s] (the shortest is kick_duration)
 };
 
 /// The precomputed controller: the LQ gain and the damping of the linear model.
@@ -105,6 +120,10 @@ struct AutopilotState {
   double last_engine = -1e9, last_rudder = -1e9;      ///< time of the last order [s]
   std::array<double, kMaxTugs> last_tug{{-1e9, -1e9, -1e9, -1e9}};
   std::array<double, kMaxTugs> side_change_since{};  ///< since when a tug has been wanted on its other quarter [s]
+  std::array<double, kMaxTugs> tug_force_way{};      ///< the way (+1, -1) each tug's force order last moved, 0: not yet
+  std::array<double, kMaxTugs> tug_force_moved{{-1e9, -1e9, -1e9, -1e9}};  ///< ... and when [s]
+  std::array<double, kMaxTugs> tug_turn_way{};       ///< the way each tug's bearing order last turned
+  std::array<double, kMaxTugs> tug_turn_moved{{-1e9, -1e9, -1e9, -1e9}};   ///< ... and when [s]
   double last_control = -1e9;
   double surge_demand = 0.0;                          ///< low-pass filtered X demand [N]
   double yaw_demand = 0.0;                            ///< low-pass filtered N demand for the tugs [N m]
@@ -114,6 +133,8 @@ struct AutopilotState {
   int last_direction = 0;                             ///< sign of the last ahead/astern order (0: none yet)
   double kick_until = -1e9, last_kick = -1e9;         ///< a kick ahead in progress ends at ... [s]
   int kick_return = 0;                                ///< the telegraph step to return to after the kick
+  bool kick_for_heading = false;                      ///< the kick in progress is for the heading (rudder hard over), not for speed
+  double last_speed_kick = -1e9;                      ///< time of the last kick ahead for speed [s]
 };
 
 /// Inputs of one decision.

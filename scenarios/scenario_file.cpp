@@ -71,6 +71,10 @@ void read_approach(Section& root, eng::ApproachScenario& a) {
     a.tug_fast_distance = s->number("tug_fast_distance_m", kNonNegative).value_or(0.0);
     a.connect_tolerance = s->number("connect_tolerance_m", kPositive).value_or(1.0);
     a.connect_speed = s->number("connect_speed_knots", kPositive).value_or(1.0) * eng::kKnot;
+    // 15 t: the pull of a bow-mooring pick-up (traction) winch, OCIMF "Recommendations for
+    // Equipment Employed in the Bow Mooring of Conventional Tankers at Single Point
+    // Moorings" (assumption of the value for this tanker)
+    a.connect_max_tension = s->optional_number("connect_max_tension_kN", kNonNegative).value_or(147.1) * 1e3;
     a.hold_duration = s->number("hold_duration_s", kNonNegative).value_or(0.0);
     a.abort_cross_track = s->optional_number("abort_cross_track_m", kNonNegative).value_or(0.0);
     a.abort_corridor = s->optional_number("abort_corridor_deg", Range{0.0, 60.0, true, true}).value_or(0.0) * eng::kDeg;
@@ -81,7 +85,7 @@ void read_approach(Section& root, eng::ApproachScenario& a) {
     a.depart_distance = s->number("depart_distance_m", kPositive).value_or(1.0);
     a.depart_speed = s->number("depart_speed_knots", kPositive).value_or(1.0) * eng::kKnot;
     for (const char* k : {"start_distance_m", "start_speed_knots", "speed_distance_m", "speed_knots",
-                          "tug_fast_distance_m", "connect_tolerance_m", "connect_speed_knots", "hold_duration_s",
+                          "tug_fast_distance_m", "connect_tolerance_m", "connect_speed_knots", "connect_max_tension_kN", "hold_duration_s",
                           "abort_cross_track_m", "abort_corridor_deg", "abort_after_s"}) {
       s->forbid(k, "only for kind = \"approach\"");
     }
@@ -112,7 +116,7 @@ void read_autopilot(Section& root, eng::AutopilotParams& p) {
   p.rudder_step = 5.0 * eng::kDeg;
   p.tug_force_step = 0.02;
   p.tug_direction_step = 5.0 * eng::kDeg;
-  p.stern_tug_holdback = 10.0 * eng::kTonneForce;
+  p.stern_tug_holdback = 2.0 * eng::kTonneForce;
   p.hold_tug_holdback = 25.0 * eng::kTonneForce;
   p.stern_tug_max_angle = 60.0 * eng::kDeg;
   p.hold_tug_max_angle = 30.0 * eng::kDeg;
@@ -158,6 +162,8 @@ void read_autopilot(Section& root, eng::AutopilotParams& p) {
   set("reversal_dwell_s", p.reversal_dwell, 1.0);
   set("stern_tug_max_fraction", p.stern_tug_max_fraction, 1.0);
   set("side_change_dwell_s", p.side_change_dwell, 1.0);
+  set("take_back_dwell_s", p.take_back_dwell, 1.0);
+  if (const auto v = s->optional_number("take_back_steps", kNonNegative)) p.take_back_steps = *v;
   set("rudder_min_moment_fraction", p.rudder_min_moment_fraction, 1.0);
   set("rudder_min_inflow_knots", p.rudder_min_inflow, eng::kKnot);
   set("hold_closing_speed_knots", p.hold_closing_speed, eng::kKnot);
@@ -168,6 +174,8 @@ void read_autopilot(Section& root, eng::AutopilotParams& p) {
   set("kick_duration_s", p.kick_duration, 1.0);
   set("kick_interval_s", p.kick_interval, 1.0);
   set("kick_heading_error_deg", p.kick_heading_error, eng::kDeg);
+  set("speed_kick_interval_s", p.speed_kick_interval, 1.0);
+  set("speed_kick_max_s", p.speed_kick_max, 1.0);
   s->finish();
 }
 

@@ -52,23 +52,29 @@ TEST_SUITE("engine/approach") {
     std::vector<TraceSample> trace;
     const Outcome o = simulate_approach(sc.model, sc.run, &trace);
     INFO("status " << status_name(o.status) << ": " << o.reason);
-    // over the approach (the first 2000 m) the tug works hard, astern and to port
-    int pulling = 0, astern_port = 0;
+    // over the approach until it is called off the tug works hard, astern and to port
+    // (astern nearly always; to port on average: when the crab into the current overshoots,
+    // the tug is sent to the starboard quarter for a while to check the swing)
+    int pulling = 0, astern = 0;
+    double lateral = 0.0;
     for (const TraceSample& t : trace) {
-      if (t.distance_to_go < 1000.0) break;
+      if (t.distance_to_go < 1000.0 || (o.abort_time && t.t >= *o.abort_time)) break;
       if (t.tug_force[0] < 0.1 * sc.model.tugs[0].bollard_pull) continue;
       ++pulling;
-      if (t.tug_direction[0] < -0.5 * kPi) ++astern_port;
+      if (std::cos(t.tug_direction[0]) < 0.0) ++astern;
+      lateral += t.tug_force[0] * std::sin(t.tug_direction[0]);
     }
     REQUIRE(pulling > 20);
-    CHECK(astern_port >= 0.8 * pulling);
+    CHECK(astern >= 0.9 * pulling);
+    CHECK(lateral / pulling < 0.0);
     CHECK(o.tug_max_fraction[0] > 0.5);
     CHECK(o.end_time <= sc.model.scenario.max_duration + sc.model.scenario.dt);
   }
 
   TEST_CASE("an approach set off its track is called off and ends clear instead of timing out") {
-    auto sc = bundled_case("beam_current_wind");  // drifts ~1.7 km off the track and times out
+    auto sc = bundled_case("beam_current_wind");  // without a limit it drifts ~1.7 km off the track
     sc.model.scenario.abort_cross_track = 150.0;
+    sc.model.scenario.abort_corridor = 0.0;  // the limit, not the file's funnel
     std::vector<TraceSample> trace;
     const Outcome o = simulate_approach(sc.model, sc.run, &trace);
     INFO("status " << status_name(o.status) << ": " << o.reason);

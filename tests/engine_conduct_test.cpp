@@ -70,9 +70,12 @@ TEST_SUITE("engine/conduct") {
     CHECK(c.cross_track_rms == doctest::Approx(std::sqrt((9.0 * 10.0 + 1.0 * 30.0) / 40.0)));
   }
 
-  TEST_CASE("the calm ballast approach is handled as a competent mooring master would") {
+  TEST_CASE("the calm and the onshore-wind ballast approaches are handled as a competent mooring master would") {
     // the criteria of the issue that asked for a steady mooring master, per hour until connected
-    const auto sc = offrisk::scenarios::load_scenario(source_path("scenarios/cases/calm.toml"));
+    const char* name = nullptr;
+    SUBCASE("calm") { name = "scenarios/cases/calm.toml"; }
+    SUBCASE("25 kn, Hs 1.5 m and 0.5 kn setting the tanker onto the FPSO") { name = "scenarios/cases/onshore_wind.toml"; }
+    const auto sc = offrisk::scenarios::load_scenario(source_path(name));
     const Outcome o = simulate_approach(sc.model, sc.run);
     INFO("status " << status_name(o.status) << ": " << o.reason);
     REQUIRE(o.status == RunStatus::kConnected);
