@@ -55,8 +55,9 @@ offrisk_test(offrisk_cli_tests
   tools_compare_cli_test.cpp
   tools_query_cli_test.cpp
   tools_refine_test.cpp
-  tools_report_cli_test.cpp)
-target_link_libraries(offrisk_cli_tests PRIVATE offrisk::db)
+  tools_report_cli_test.cpp
+  tools_hardening_cli_test.cpp)
+target_link_libraries(offrisk_cli_tests PRIVATE offrisk::db SQLite::SQLite3)
 add_dependencies(offrisk_cli_tests offrisk)
 
 # `offrisk run` on the small campaign of tests/data: runs the binary, reads its stores

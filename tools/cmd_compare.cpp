@@ -23,6 +23,7 @@
 #include "reports/chart_libraries.hpp"
 #include "reports/compare_report.hpp"
 #include "tools/commands.hpp"
+#include "tools/output_path.hpp"
 #include "tools/store_query.hpp"
 
 namespace offrisk::tools {
@@ -51,6 +52,7 @@ void check_flags(const CompareOptions& o) {
     if (o.html == store || std::filesystem::equivalent(o.html, store, ec))
       throw UsageError(fmt::format("--html {}: that is the store {}; the report must go to another file", o.html, store));
   }
+  check_output_path("--html", o.html, o.stores);  // a missing folder, another store, an input file
 }
 
 void run_compare(const CompareOptions& o) {

@@ -28,6 +28,8 @@
 #include "scenarios/facility_file.hpp"
 #include "scenarios/stored_inputs.hpp"
 #include "tools/commands.hpp"
+#include "tools/output_path.hpp"
+#include "tools/store_query.hpp"
 
 namespace offrisk::tools {
 namespace {
@@ -71,6 +73,7 @@ const scenarios::InputFile& stored_reference(const std::vector<scenarios::InputF
 }
 
 void run_report(const ReportOptions& o) {
+  check_output_path("--html", o.html, {o.store});  // never over the store, said before any work
   // a build without the libraries must not write a report whose charts cannot render
   const std::optional<reports::ChartLibraries> libraries = reports::bundled_chart_libraries();
   if (!libraries)

@@ -28,6 +28,7 @@
 #include "scenarios/campaign_file.hpp"
 #include "tools/commands.hpp"
 #include "tools/mpi.hpp"
+#include "tools/output_path.hpp"
 #include "tools/run_loop.hpp"
 #include "tools/stored_campaign.hpp"
 
@@ -130,6 +131,9 @@ void run_campaign(const RunOptions& o) {
   std::vector<std::size_t> todo;
   try {
     try {
+      std::vector<std::string> inputs{o.campaign};
+      for (const auto& f : c.inputs) inputs.push_back(f.path);
+      check_not_an_input("--db", o.db, inputs);  // an empty input file would pass as a new store
       db::check_store_for_writing(o.db);  // a wrong --db is a usage error and stays untouched
     } catch (const db::NotAStore& e) {
       throw UsageError(fmt::format("--db {}", e.what()));

@@ -9,8 +9,10 @@
 
 #include "engine/approach.hpp"
 #include "reports/approach_report.hpp"
+#include "scenarios/campaign_file.hpp"
 #include "scenarios/scenario_file.hpp"
 #include "tools/commands.hpp"
+#include "tools/output_path.hpp"
 
 namespace offrisk::tools {
 namespace {
@@ -25,6 +27,13 @@ struct SimOptions {
 
 void run_sim(const SimOptions& o) {
   scenarios::Scenario sc = scenarios::load_scenario(o.scenario);
+  if (!o.trace.empty()) {  // before the run: never over an input, never after the work
+    std::vector<scenarios::InputFile> files;
+    scenarios::collect_scenario_inputs(o.scenario, files);
+    std::vector<std::string> inputs;
+    for (const scenarios::InputFile& f : files) inputs.push_back(f.path);
+    check_output_path("--trace", o.trace, inputs);
+  }
   // a failure on the command line replaces the file's (its parameters stay the file's)
   engine::FailureSpec& f = sc.run.failure;
   if (!o.failure.empty()) {

@@ -14,6 +14,7 @@
 #include "reports/trial_report.hpp"
 #include "scenarios/vessel_file.hpp"
 #include "tools/commands.hpp"
+#include "tools/output_path.hpp"
 
 namespace offrisk::tools {
 namespace {
@@ -35,6 +36,7 @@ struct TrialOptions {
 // the vessel, corrected for shallow water when a depth is given
 engine::Vessel vessel(const TrialOptions& o) {
   engine::Vessel v = scenarios::load_vessel(o.vessel);
+  if (!o.trace.empty()) check_output_path("--trace", o.trace, {o.vessel});  // before the trial runs
   if (o.depth_m) {
     if (v.family != engine::HullFamily::kMmg) {
       throw UsageError("--water-depth-m: the shallow-water correction (Kijima et al. 1990) is for MMG vessels only");
