@@ -34,6 +34,16 @@ class DbError : public std::runtime_error {
   explicit DbError(const std::string& what) : std::runtime_error(what) {}
 };
 
+/// A store whose content breaks offrisk's rules: an index out of range, a probability
+/// that is not one (non-finite, negative, above 1), sums that do not hold, a reference to
+/// a row that is not there, an unknown name. Bad input, not a failure of the program:
+/// `offrisk` exits with status 2. what() is "<path>: not a valid offrisk store:
+/// <table.column>: <what is wrong> (got X, expected Y)".
+class DamagedStore : public DbError {
+ public:
+  explicit DamagedStore(const std::string& what) : DbError(what) {}
+};
+
 /// How a connection opens its file.
 enum class OpenMode {
   kReadWriteCreate,  ///< read-write, the file created if absent, set up for writing (WAL)

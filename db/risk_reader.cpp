@@ -2,6 +2,7 @@
 #include "db/risk_reader.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <string>
@@ -24,7 +25,42 @@ using engine::RunStatus;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// The tolerance of a stored sum of probabilities: the campaign reader's 1e-9
+// (scenarios/campaign_file.cpp, risk::kSumTolerance) per sum, three times over for the
+// cells (each a product of one sector of each of three components).
+constexpr double kSumTolerance = 1e-9;
 
+// "<path>: not a valid offrisk store: <column>: <what>"
+[[noreturn]] void damaged(const Database& db, std::string_view column, const std::string& what) {
+  throw DamagedStore(fmt::format("{}: not a valid offrisk store: {}: {}", db.path(), column, what));
+}
+
+// a probability read from column: finite, in [0, 1] (the what-if --set's rule)
+double probability_at(const Database& db, const Statement& st, int column, std::string_view name,
+                      const std::string& row) {
+  if (st.column_is_null(column)) damaged(db, name, fmt::format("{}: not a number (got NULL, expected a probability in [0, 1])", row));
+  const double p = st.column_double(column);
+  if (!std::isfinite(p) || p < 0.0 || p > 1.0)
+    damaged(db, name, fmt::format("{}: not a probability (got {}, expected a number in [0, 1])", row, p));
+  return p;
+}
+
+// a sector index: 0 <= k < rows (the cells' count bounds the number of sectors)
+int sector_at(const Database& db, const Statement& st, int column, std::string_view name, std::int64_t cell_id,
+              std::int64_t rows) {
+  const std::int64_t k = st.column_int64(column);
+  if (k < 0 || k >= std::max<std::int64_t>(rows, 1))
+    damaged(db, name, fmt::format("cell {}: out of range (got {}, expected 0 <= k < {}, the cells' count)", cell_id, k,
+                                  std::max<std::int64_t>(rows, 1)));
+  return static_cast<int>(k);
+}
+
+std::int64_t count_rows(Database& db, const char* table, std::int64_t campaign_id) {
+  Statement st(db, fmt::format("SELECT count(*) FROM {} WHERE campaign_id = ?1", table));
+  st.bind(1, campaign_id);
+  st.step();
+  return st.column_int64(0);
+}
 
 void read_cells(Database& db, std::int64_t campaign_id, risk::RiskTable& t) {
   Statement st(db,
@@ -32,18 +68,19 @@ void read_cells(Database& db, std::int64_t campaign_id, risk::RiskTable& t) {
                "waves_from_deg, current_towards_deg, probability FROM environment_cell WHERE campaign_id = ?1 "
                "ORDER BY cell_id");
   st.bind(1, campaign_id);
+  const std::int64_t rows = count_rows(db, "environment_cell", campaign_id);
   std::vector<std::int64_t> parents;
   while (st.step()) {
     risk::RiskCell c;
     c.cell_id = st.column_int64(0);
     if (!st.column_is_null(1)) parents.push_back(st.column_int64(1));
-    c.wind_sector = static_cast<int>(st.column_int64(2));
-    c.wave_sector = static_cast<int>(st.column_int64(3));
-    c.current_sector = static_cast<int>(st.column_int64(4));
+    c.wind_sector = sector_at(db, st, 2, "environment_cell.wind_sector", c.cell_id, rows);
+    c.wave_sector = sector_at(db, st, 3, "environment_cell.wave_sector", c.cell_id, rows);
+    c.current_sector = sector_at(db, st, 4, "environment_cell.current_sector", c.cell_id, rows);
     c.wind_from_deg = st.column_double(5);
     c.waves_from_deg = st.column_double(6);
     c.current_towards_deg = st.column_double(7);
-    c.probability = st.column_double(8);
+    c.probability = probability_at(db, st, 8, "environment_cell.probability", fmt::format("cell {}", c.cell_id));
     t.cells.push_back(c);
   }
   // a parent is no leaf; marked here from the parents read with the cells, rather than
@@ -66,14 +103,24 @@ void read_failures(Database& db, std::int64_t campaign_id, risk::RiskTable& t, P
     const std::string name = types.column_text(0);
     const auto type = engine::failure_from_name(name);
     if (!type || *type == engine::FailureType::kNone)
-      throw DbError(fmt::format("unknown failure type '{}' (known: {}) -- in: failure_type.name", name,
-                                engine::failure_names()));
+      damaged(db, "failure_type.name", fmt::format("unknown failure type (got '{}', expected one of: {})", name,
+                                                   engine::failure_names()));
     risk::RiskFailure f;
     f.type = *type;
-    f.probability = types.column_double(1);
+    f.probability =
+        probability_at(db, types, 1, "failure_type.probability_per_approach", fmt::format("failure '{}'", name));
     t.failures.push_back(f);
   }
   parents.assign(t.failures.size(), {});
+  {
+    double sum = 0.0;
+    for (const risk::RiskFailure& f : t.failures) sum += f.probability;
+    if (sum > 1.0 + kSumTolerance)
+      damaged(db, "failure_type.probability_per_approach",
+              fmt::format("the failure probabilities sum to more than 1 (got {:.12g}, expected <= 1: the reference "
+                          "run carries 1 - their sum)",
+                          sum));
+  }
 
   Statement positions(db,
                       "SELECT failure, position_index, at_distance_m, probability, parent_position_index "
@@ -84,19 +131,60 @@ void read_failures(Database& db, std::int64_t campaign_id, risk::RiskTable& t, P
     auto f = std::find_if(t.failures.begin(), t.failures.end(),
                           [&](const risk::RiskFailure& x) { return name == engine::failure_name(x.type); });
     if (f == t.failures.end())  // the foreign key forbids it; a file edited without it may not
-      throw DbError(fmt::format("failure_position of failure '{}' that failure_type lacks -- in: {}", name,
-                                positions.sql()));
-    const auto k = static_cast<std::size_t>(positions.column_int64(1));
-    if (f->at_distance_m.size() <= k) {
-      f->at_distance_m.resize(k + 1, kNaN);
-      f->position_probability.resize(k + 1, 0.0);
-    }
-    f->at_distance_m[k] = positions.column_double(2);
-    f->position_probability[k] = positions.column_double(3);
+      damaged(db, "failure_position.failure",
+              fmt::format("a failure that failure_type lacks (got '{}', expected one of its names)", name));
+    // positions are numbered 0, 1, 2, ... per failure (read in that order): checked before
+    // any index is used, so -1 or 2e9 neither crashes nor allocates
+    const std::int64_t k = positions.column_int64(1);
+    const auto next = static_cast<std::int64_t>(f->position_probability.size());
+    if (k != next)
+      damaged(db, "failure_position.position_index",
+              fmt::format("failure '{}': out of sequence (got {}, expected {}: positions are numbered 0, 1, 2, ...)",
+                          name, k, next));
+    const std::string row = fmt::format("failure '{}' position {}", name, k);
+    const double d = positions.column_double(2);
+    if (positions.column_is_null(2) || !std::isfinite(d) || d < 0.0)
+      damaged(db, "failure_position.at_distance_m",
+              fmt::format("{}: not a distance (got {}, expected a finite number >= 0)", row,
+                          positions.column_is_null(2) ? std::string("NULL") : fmt::format("{}", d)));
+    f->at_distance_m.push_back(d);
+    f->position_probability.push_back(probability_at(db, positions, 3, "failure_position.probability", row));
     auto& parent = parents[static_cast<std::size_t>(f - t.failures.begin())];
-    if (parent.size() <= k) parent.resize(k + 1, -1);
-    parent[k] = positions.column_is_null(4) ? -1 : static_cast<std::int32_t>(positions.column_int64(4));
+    parent.resize(static_cast<std::size_t>(k) + 1, -1);
+    if (!positions.column_is_null(4)) {
+      // a refined position follows the one it bisects: a smaller index, so no cycle
+      const std::int64_t p = positions.column_int64(4);
+      if (p < 0 || p >= k)
+        damaged(db, "failure_position.parent_position_index",
+                fmt::format("{}: out of range (got {}, expected 0 <= parent < {})", row, p, k));
+      parent.back() = static_cast<std::int32_t>(p);
+    }
   }
+  // the campaign's positions of each failure sum to 1 (refined ones split their parent's)
+  for (std::size_t i = 0; i < t.failures.size(); ++i) {
+    const risk::RiskFailure& f = t.failures[i];
+    if (f.position_probability.empty()) continue;
+    double sum = 0.0;
+    for (std::size_t k = 0; k < f.position_probability.size(); ++k)
+      if (parents[i][k] < 0) sum += f.position_probability[k];
+    if (std::abs(sum - 1.0) > kSumTolerance)
+      damaged(db, "failure_position.probability",
+              fmt::format("failure '{}': the campaign positions' probabilities do not sum to 1 (got {:.12g}, "
+                          "expected 1 within {:g})",
+                          engine::failure_name(f.type), sum, kSumTolerance));
+  }
+}
+
+// the leaf cells' probabilities sum to 1 (a bisected cell's children carry its own)
+void check_cell_sum(const Database& db, const risk::RiskTable& t) {
+  if (t.cells.empty()) return;
+  double sum = 0.0;
+  for (const risk::RiskCell& c : t.cells)
+    if (c.leaf) sum += c.probability;
+  if (std::abs(sum - 1.0) > 3.0 * kSumTolerance)
+    damaged(db, "environment_cell.probability",
+            fmt::format("the leaf cells' probabilities do not sum to 1 (got {:.12g}, expected 1 within {:g})", sum,
+                        3.0 * kSumTolerance));
 }
 
 // Leaves out the Cases at a position their cell refines (schema v2, risk/refine.hpp): the
@@ -128,8 +216,9 @@ std::int32_t cell_index(const risk::RiskTable& t, std::int64_t cell_id, std::int
   const auto it = std::lower_bound(t.cells.begin(), t.cells.end(), cell_id,
                                    [](const risk::RiskCell& c, std::int64_t id) { return c.cell_id < id; });
   if (it == t.cells.end() || it->cell_id != cell_id)
-    throw DbError(fmt::format("run_case refers to cell {} that is not a cell of its campaign -- in: run_case.cell_id",
-                              cell_id));
+    throw DamagedStore(fmt::format("not a valid offrisk store: run_case.cell_id: not a cell of its campaign (got {}, "
+                                   "expected an environment_cell.cell_id)",
+                                   cell_id));
   last = static_cast<std::int32_t>(it - t.cells.begin());
   return last;
 }
@@ -160,7 +249,9 @@ void read_run_cases(Database& db, std::int64_t campaign_id, risk::RiskTable& t, 
     const std::string_view key = st.column_text_view(0);
     const auto value = case_key_value(key);
     if (!value)
-      throw DbError(fmt::format("run_case key '{}' is not 16 lower-case hex digits -- in: run_case.case_key", key));
+      throw DamagedStore(fmt::format("not a valid offrisk store: run_case.case_key: not a case key (got '{}', expected "
+                                     "16 lower-case hex digits)",
+                                     key));
     keys.push_back(*value);
 
     risk::RiskCase c;
@@ -173,7 +264,9 @@ void read_run_cases(Database& db, std::int64_t campaign_id, risk::RiskTable& t, 
         const auto f = std::find_if(t.failures.begin(), t.failures.end(),
                                     [&](const risk::RiskFailure& x) { return failure == engine::failure_name(x.type); });
         if (f == t.failures.end())
-          throw DbError(fmt::format("run_case of failure '{}' that failure_type lacks -- in: run_case.failure", failure));
+          throw DamagedStore(fmt::format("not a valid offrisk store: run_case.failure: a failure that failure_type "
+                                         "lacks (got '{}')",
+                                         failure));
         last_failure_index = static_cast<std::int32_t>(f - t.failures.begin());
       }
       last_failure = failure;
@@ -183,9 +276,9 @@ void read_run_cases(Database& db, std::int64_t campaign_id, risk::RiskTable& t, 
       const std::int64_t k = st.column_int64(3);
       const auto& f = t.failures[static_cast<std::size_t>(c.failure)];
       if (k < 0 || static_cast<std::size_t>(k) >= f.position_probability.size())
-        throw DbError(fmt::format("run_case of failure '{}' at position {} that failure_position lacks -- in: "
-                                  "run_case.position_index",
-                                  failure, k));
+        throw DamagedStore(fmt::format("not a valid offrisk store: run_case.position_index: failure '{}': a "
+                                       "position that failure_position lacks (got {}, expected 0 <= k < {})",
+                                       failure, k, f.position_probability.size()));
       c.position = static_cast<std::int32_t>(k);
     }
     t.cases.push_back(c);
@@ -314,6 +407,7 @@ risk::RiskTable read_risk_table(Database& db, std::int64_t campaign_id) {
   read_cells(db, campaign_id, t);
   PositionParents parents;
   read_failures(db, campaign_id, t, parents);
+  check_cell_sum(db, t);
   std::vector<std::uint64_t> keys;
   read_run_cases(db, campaign_id, t, keys);
   read_outcomes(db, t, keys);

@@ -128,12 +128,14 @@ RunStatus status_from_name(std::string_view name) {
   for (RunStatus s : {RunStatus::kConnected, RunStatus::kAbortedClear, RunStatus::kNearMiss,
                       RunStatus::kCollision, RunStatus::kDiverged, RunStatus::kTimeout})
     if (name == engine::status_name(s)) return s;
-  throw DbError(fmt::format("unknown status '{}' -- in: outcome.status", name));
+  throw DamagedStore(fmt::format("not a valid offrisk store: outcome.status: unknown status (got '{}', expected "
+                                 "connected, aborted_clear, near_miss, collision, diverged or timeout)",
+                                 name));
 }
 
 engine::FailureType failure_from_column(const std::string& name) {
   if (auto f = engine::failure_from_name(name)) return *f;
-  throw DbError(fmt::format("unknown failure '{}' (known: none, {}) -- in: run_case.failure", name,
+  throw DamagedStore(fmt::format("not a valid offrisk store: run_case.failure: unknown failure (got '{}', expected none, {})", name,
                             engine::failure_names()));
 }
 

@@ -38,6 +38,11 @@ std::optional<eng::Point> read_point(Section& s, const std::string& stem) {
 
 /// Checks that the vertices form a simple polygon, reporting the first defect found at
 /// the outline's keys; true when the polygon is usable.
+// Plausible upper bounds (scenarios/README.md): a facility's outline is drawn with tens of
+// vertices; a domain corner with a handful of segments.
+constexpr std::size_t kMaxOutlineVertices = 10000;
+constexpr long long kMaxDomainArcSegments = 64;
+
 bool check_outline(const Section& s, const eng::Polygon& p) {
   const std::vector<eng::Point>& v = p.vertices;
   const std::size_t n = v.size();
@@ -156,8 +161,14 @@ void read_facility_root(Section& root, eng::Facility& f) {
   const auto hawser = read_point(root, "hawser_point");
   const auto connection = read_point(root, "connection_point");
   f.domain_margin = root.optional_number("domain_margin_m", kPositive).value_or(kDefaultDomainMarginM);
-  if (const auto k = root.optional_integer("domain_arc_segments", 1))
-    f.domain_arc_segments = static_cast<int>(*k);
+  if (const auto k = root.optional_integer("domain_arc_segments", 1)) {
+    // range-checked before the cast: 2^31 would wrap, 1e9 exhaust memory
+    if (*k > kMaxDomainArcSegments)
+      root.problem_at("domain_arc_segments",
+                      fmt::format("out of range (got {}, expected 1 to {})", *k, kMaxDomainArcSegments));
+    else
+      f.domain_arc_segments = static_cast<int>(*k);
+  }
 
   if (type && f.type == eng::FacilityType::kTurretMoored) {
     f.weathervane_time = root.optional_number("weathervane_time_s", kNonNegative)

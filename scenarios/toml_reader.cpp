@@ -424,7 +424,90 @@ std::optional<toml::table> parse_file(const fs::path& path, const Document& doc,
   return parse_string(*text, doc);
 }
 
+namespace {
+
+// The deepest nesting toml++ is given (issue 18): it parses table headers, dotted keys,
+// arrays and inline tables recursively, so ~40 000 levels overflow the stack. No offrisk
+// file needs more than a few; 64 is far beyond any and far below the stack's limit.
+constexpr int kMaxNesting = 64;
+
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// A cheap pre-scan of the text, outside strings and comments: the depth of [ and { (across
+// lines, as a multi-line array nests), and the dots of one line that are not a number's
+// (a header [a.b.c] or a dotted key a.b.c = 1 nests one table per dot; 1.5 and the
+// fractional seconds of a time are digit.digit). Conservative: a dotted key with numeric
+// parts counts fewer dots, which only lets it pass. On too deep a nesting records the
+// problem at the character where the limit is passed and returns false.
+bool check_nesting(std::string_view text, const Document& doc) {
+  int depth = 0, dots = 0;
+  std::uint32_t line = 1, column = 0;
+  const auto fail = [&](const char* what) {
+    toml::source_region where;
+    where.begin = {line, column};
+    where.end = where.begin;
+    doc.add(where, {},
+            fmt::format("nested too deep (got more than {} levels of {}, expected at most {})", kMaxNesting, what,
+                        kMaxNesting));
+    return false;
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    ++column;
+    if (c == '\n') {
+      ++line;
+      column = 0;
+      dots = 0;
+      continue;
+    }
+    if (c == '#') {  // a comment runs to the end of the line
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+      continue;
+    }
+    if (c == '"' || c == '\'') {
+      const bool multi = text.substr(i, 3) == std::string_view(c == '"' ? "\"\"\"" : "'''");
+      const std::size_t open = multi ? 3 : 1;
+      i += open;
+      column += static_cast<std::uint32_t>(open - 1);
+      for (; i < text.size(); ++i) {
+        const char d = text[i];
+        ++column;
+        if (d == '\n') {
+          ++line;
+          column = 0;
+          if (!multi) break;  // a basic string ends at the line; toml++ reports it
+        }
+        if (c == '"' && d == '\\') {  // an escape in a basic string
+          ++i;
+          ++column;
+          continue;
+        }
+        if (d == c && (!multi || (i + 2 < text.size() && text[i + 1] == c && text[i + 2] == c))) {
+          if (multi) {
+            i += 2;
+            column += 2;
+          }
+          break;
+        }
+      }
+      continue;
+    }
+    if (c == '[' || c == '{') {
+      if (++depth > kMaxNesting) return fail("arrays, inline tables or table headers");
+    } else if (c == ']' || c == '}') {
+      if (depth > 0) --depth;
+    } else if (c == '.') {
+      const bool number = i > 0 && i + 1 < text.size() && is_digit(text[i - 1]) && is_digit(text[i + 1]);
+      if (!number && ++dots > kMaxNesting) return fail("dotted keys");
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 std::optional<toml::table> parse_string(std::string_view text, const Document& doc) {
+  if (!check_nesting(text, doc)) return std::nullopt;
   try {
     return toml::parse(text, std::string_view(doc.file()));
   } catch (const toml::parse_error& e) {

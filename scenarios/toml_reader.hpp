@@ -278,7 +278,10 @@ std::optional<toml::table> parse_file(const std::filesystem::path& path, const D
                                       std::string_view reference_key = {});
 
 /// Parses TOML text that stands for the file of doc (e.g. an input file kept verbatim in a
-/// store): positions and the display name are those of that file. On a syntax error
+/// store): positions and the display name are those of that file. Text nested deeper than
+/// 64 levels (brackets and braces, or non-numeric dots on one line: headers and dotted
+/// keys) is refused before toml++ sees it, `nested too deep (...)` at the character where
+/// the limit is passed: toml++ recurses per level and would overflow the stack. On a syntax error
 /// records `TOML syntax error: <description>` at the parser's position and returns nullopt.
 std::optional<toml::table> parse_string(std::string_view text, const Document& doc);
 

@@ -151,3 +151,90 @@ TEST_SUITE("tools/hardening: output paths") {
     (void)empty_tug;
   }
 }
+
+namespace {
+
+// replaces the first occurrence of from in the file at path (it must be there)
+void edit(const std::string& path, const std::string& from, const std::string& to) {
+  std::string text = slurp(path);
+  const std::size_t at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, from.size(), to);
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
+}
+
+// runs SQL on the store with SQLite's CHECKs and foreign keys off (as a hand edit may),
+// then closes it (so no side file stays)
+void sql(const std::string& store, const std::string& statements) {
+  sqlite3* db = nullptr;
+  REQUIRE(sqlite3_open_v2(store.c_str(), &db, SQLITE_OPEN_READWRITE, nullptr) == SQLITE_OK);
+  char* err = nullptr;
+  const std::string all = "PRAGMA ignore_check_constraints = ON; " + statements;
+  const int rc = sqlite3_exec(db, all.c_str(), nullptr, nullptr, &err);
+  CAPTURE(std::string(err ? err : ""));
+  sqlite3_free(err);
+  sqlite3_close(db);
+  REQUIRE(rc == SQLITE_OK);
+}
+
+std::string repeat(const std::string& s, int n) {
+  std::string out;
+  out.reserve(s.size() * static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) out += s;
+  return out;
+}
+
+}  // namespace
+
+TEST_SUITE("tools/hardening: crashes") {
+  TEST_CASE("TOML nested 40 000 deep (headers, dotted keys, arrays, inline tables) is a clean error") {
+    const Sandbox box;
+    const std::vector<std::pair<std::string, std::string>> files = {
+        {"header.toml", "[" + repeat("a.", 40000) + "a]\nx = 1\n"},
+        {"dotted.toml", "name = \"x\"\n" + repeat("a.", 40000) + "a = 1\n"},
+        {"array.toml", "x = " + repeat("[", 40000) + repeat("]", 40000) + "\n"},
+        {"inline.toml", "x = " + repeat("{a = ", 40000) + "1" + repeat("}", 40000) + "\n"},
+    };
+    for (const auto& [name, text] : files) {
+      const std::string path = box.write(name, text);
+      check_refused(box, "validate " + path, path + ":");
+      check_refused(box, "validate " + path, "nested too deep");
+      check_refused(box, "sim " + path, "nested too deep");
+    }
+    // a referenced file too: the vessel's OCIMF table
+    const std::string vessel = box.path("scenarios/vessels/kvlcc2_ballast.toml");
+    box.write("scenarios/vessels/ocimf_vlcc_ballast.toml", files[0].second);
+    check_refused(box, "validate " + vessel, "ocimf_vlcc_ballast.toml:1:");
+  }
+
+  TEST_CASE("a store with failure_position.position_index -1 or 2e9 is not a valid store, exit 2") {
+    for (const char* index : {"-1", "2000000000", "1"}) {
+      CAPTURE(index);
+      const Sandbox box;
+      const std::string store = store_in(box, "S.db");
+      sql(store, std::string("UPDATE failure_position SET position_index = ") + index + " WHERE failure = 'tug'");
+      check_refused(box, "query " + store, store + ": not a valid offrisk store: failure_position.position_index");
+      check_refused(box, "report " + store + " --html " + box.path("r.html"), "failure_position.position_index");
+      check_refused(box, "compare " + store + " " + store + " --label a --label b",
+                    "failure_position.position_index");
+    }
+  }
+
+  TEST_CASE("a store with a parent position that is not an earlier one is not a valid store") {
+    const Sandbox box;
+    const std::string store = store_in(box, "S.db");
+    sql(store, "UPDATE failure_position SET parent_position_index = 1 WHERE failure = 'engine' AND position_index = 1");
+    check_refused(box, "query " + store, "failure_position.parent_position_index");
+  }
+
+  TEST_CASE("domain_arc_segments beyond its bound (1e9, 2^31, 2^32) is refused at its key, not cast") {
+    for (const char* k : {"1000000000", "2147483648", "4294967296", "65"}) {
+      CAPTURE(k);
+      const Sandbox box;
+      const std::string facility = box.path("scenarios/facilities/spread_fpso_west_africa.toml");
+      std::ofstream(facility, std::ios::app) << "domain_arc_segments = " << k << "\n";
+      check_refused(box, "validate " + facility, "domain_arc_segments: out of range (got " + std::string(k));
+      check_refused(box, "sim " + box.path("scenarios/cases/calm.toml"), "domain_arc_segments");
+    }
+  }
+}

@@ -114,7 +114,7 @@ void run_report(const ReportOptions& o) {
   risk::QueryOptions q;
   q.near_miss_counts = o.near_miss_counts == "yes";
   d.near_miss_counts = q.near_miss_counts;
-  d.result = risk::evaluate(db::read_risk_table(*store, campaign->campaign_id), q);
+  d.result = risk::evaluate(reading_store(o.store, [&] { return db::read_risk_table(*store, campaign->campaign_id); }), q);
 
   // the input files, and the facility and vessel of the campaign's scenario among them
   std::vector<scenarios::InputFile> inputs;

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "db/database.hpp"
 #include "scenarios/error.hpp"
 #include "tools/commands.hpp"
 #include "tools/mpi.hpp"
@@ -63,6 +64,11 @@ int main(int argc, char** argv) {
   } catch (const tools::CampaignIncomplete& e) {
     std::fprintf(stderr, "offrisk: %s\n", e.what());
     return 3;
+  } catch (const db::DamagedStore& e) {
+    // a store whose tables break offrisk's rules (edited by hand, say) is bad input
+    if (quiet) return 2;
+    std::fprintf(stderr, "offrisk: %s\n", e.what());
+    return 2;
   } catch (const tools::UsageError& e) {
     std::fprintf(stderr, "offrisk%s%s: %s\n", e.command().empty() ? "" : " ", e.command().c_str(), e.what());
     return 2;

@@ -27,8 +27,10 @@ StoreQuery read_store_query(const std::string& path, std::optional<std::int64_t>
   } catch (const db::NotAStore& e) {
     throw UsageError(e.what());
   }
-  s.table = campaign_id ? db::read_risk_table(*s.store, *campaign_id) : db::read_risk_table(*s.store);
-  s.rounds = db::read_rounds(*s.store, campaign_id ? *campaign_id : db::campaign_ids(*s.store).front());
+  reading_store(path, [&] {
+    s.table = campaign_id ? db::read_risk_table(*s.store, *campaign_id) : db::read_risk_table(*s.store);
+    s.rounds = db::read_rounds(*s.store, campaign_id ? *campaign_id : db::campaign_ids(*s.store).front());
+  });
   return s;
 }
 

@@ -17,6 +17,26 @@
 
 namespace offrisk::tools {
 
+/// Runs read (reads of a store at path) and turns an SQLite error of its content (a
+/// missing table or column, a malformed page: the store was damaged or cut short) into
+/// db::DamagedStore "<path>: not a valid offrisk store: <SQLite's message>" (exit 2), and
+/// puts the path in front of a DamagedStore's message that lacks it. A
+/// busy or locked store stays a db::DbError (a runtime failure: try again).
+template <class Read>
+auto reading_store(const std::string& path, Read&& read) -> decltype(read()) {
+  try {
+    return read();
+  } catch (const db::DamagedStore& e) {
+    const std::string what = e.what();
+    if (what.rfind(path + ": ", 0) == 0) throw;
+    throw db::DamagedStore(path + ": " + what);  // a reader that does not know the path
+  } catch (const db::DbError& e) {
+    const std::string what = e.what();
+    if (what.find("locked") != std::string::npos || what.find("busy") != std::string::npos) throw;
+    throw db::DamagedStore(path + ": not a valid offrisk store: " + what);
+  }
+}
+
 /// The --set flags as overrides. Throws UsageError "--set <what is wrong>" (exit 2).
 std::vector<risk::Override> parse_sets(const std::vector<std::string>& sets);
 
