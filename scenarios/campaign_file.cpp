@@ -1,6 +1,7 @@
 // Campaign files; see campaign_file.hpp and scenarios/README.md ("Campaign files").
 #include "scenarios/campaign_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -42,6 +43,14 @@ void check_sum(const Section& s, std::string_view key, const std::vector<double>
   }
 }
 
+// a problem at element i of the array at key (at the key when it is no array)
+void problem_at_element(const Section& s, std::string_view key, std::size_t i, const std::string& message) {
+  const toml::node* n = s.peek(key);
+  const toml::array* a = n ? n->as_array() : nullptr;
+  if (a && a->get(i)) s.doc().add(a->get(i)->source(), fmt::format("{}[{}]", s.key_path(key), i), message);
+  else s.problem_at(key, message);
+}
+
 // one climate component: parallel arrays of directions, magnitudes and probabilities
 struct Arrays {
   std::vector<double> direction, a, b, probability;
@@ -59,6 +68,17 @@ std::optional<Arrays> read_component(Section& climate, const char* table, const 
       toml_reader::check_same_length(*s, dir_key, d->size(), "probability", p->size()) &&
       (!b_key || toml_reader::check_same_length(*s, dir_key, d->size(), b_key, b->size()))) {
     check_sum(*s, "probability", *p);
+    // two equal sectors would be the same Cases, stored twice (issue 18): refused here so
+    // that validate and matrix say it, not run after creating the store
+    for (std::size_t j = 1; j < d->size(); ++j)
+      for (std::size_t i = 0; i < j; ++i)
+        if (std::fmod((*d)[i] - (*d)[j], 360.0) == 0.0 && (*a)[i] == (*a)[j] && (!b_key || (*b)[i] == (*b)[j])) {
+          problem_at_element(*s, dir_key, j,
+                             fmt::format("the same sector as {}[{}] (got {} {} twice, expected distinct sectors: "
+                                         "merge them and add their probabilities)",
+                                         s->key_path(dir_key), i, dir_key, (*d)[j]));
+          i = j;  // one report per sector
+        }
     out = {*d, *a, *b, *p};
   }
   s->finish();
@@ -135,11 +155,20 @@ std::vector<Problem> read_campaign(const fs::path& path, Campaign& c) {
 
     double total = 0.0;
     if (const auto failures = root.tables("failure", true)) {
+      std::vector<std::string> seen;  // the types so far, by [[failure]]
       for (Section f : *failures) {
         CampaignFailure cf;
         if (const auto type = f.choice("type", {"engine", "rudder", "rudder_hard_over", "human", "tug", "squall",
                                                 "tide_rip", "blackout"})) {
           cf.type = *eng::failure_from_name(*type);
+          const auto first = std::find(seen.begin(), seen.end(), *type);
+          if (first != seen.end())
+            f.problem_at("type", fmt::format("listed twice (got \"{}\", also failure[{}]; expected each failure type "
+                                             "once: its positions go in one at_distance_m)",
+                                             *type, first - seen.begin()));
+          seen.push_back(*type);
+        } else {
+          seen.emplace_back();
         }
         cf.probability = f.number("probability_per_approach", kProbability).value_or(0.0);
         total += cf.probability;
@@ -147,6 +176,15 @@ std::vector<Problem> read_campaign(const fs::path& path, Campaign& c) {
         const auto p = f.numbers("position_probability", kProbability, 1);
         if (d && p && toml_reader::check_same_length(f, "at_distance_m", d->size(), "position_probability", p->size())) {
           check_sum(f, "position_probability", *p);
+          for (std::size_t j = 1; j < d->size(); ++j)
+            for (std::size_t i = 0; i < j; ++i)
+              if ((*d)[i] == (*d)[j]) {
+                problem_at_element(f, "at_distance_m", j,
+                                   fmt::format("the same position as {}[{}] (got {} twice, expected distinct "
+                                               "positions)",
+                                               f.key_path("at_distance_m"), i, (*d)[j]));
+                i = j;
+              }
           cf.at_distance = *d;
           cf.position_probability = *p;
         }

@@ -238,3 +238,31 @@ TEST_SUITE("tools/hardening: crashes") {
     }
   }
 }
+
+TEST_SUITE("tools/hardening: validate, then fail after creating a store") {
+  TEST_CASE("the same failure twice, two equal sectors or a repeated position are refused by every command") {
+    struct Bad {
+      std::string from, to, message;
+    };
+    const std::vector<Bad> bad = {
+        {"type = \"blackout\"", "type = \"engine\"", "failure[1].type: listed twice (got \"engine\", also failure[0]"},
+        {"from_deg = [335.0, 35.0]\nspeed_knots = [25.0, 25.0]", "from_deg = [335.0, 335.0]\nspeed_knots = [25.0, 25.0]",
+         "climate.wind.from_deg[1]: the same sector as climate.wind.from_deg[0]"},
+        {"from_deg = [305.0, 5.0]", "from_deg = [305.0, -55.0]", "climate.waves.from_deg[1]: the same sector"},
+        {"at_distance_m = [500.0, 150.0]", "at_distance_m = [500.0, 500.0]",
+         "failure[0].at_distance_m[1]: the same position as failure[0].at_distance_m[0]"},
+    };
+    for (const Bad& b : bad) {
+      CAPTURE(b.to);
+      const Sandbox box;
+      const std::string campaign = box.path("tests/data/small_campaign.toml");
+      edit(campaign, b.from, b.to);
+      for (const std::string& cmd : {"validate " + campaign, "matrix " + campaign,
+                                     "run " + campaign + " --db " + box.path("new.db")}) {
+        check_refused(box, cmd, campaign + ":");
+        check_refused(box, cmd, b.message);
+      }
+      CHECK_FALSE(fs::exists(box.path("new.db")));
+    }
+  }
+}
