@@ -132,8 +132,8 @@ std::vector<Problem> read_campaign(const fs::path& path, Campaign& c) {
     if (const auto seed = root.optional_integer("seed", 0)) c.seed = static_cast<std::uint64_t>(*seed);
 
     if (auto sim = root.table("simulation", false)) {
-      if (const auto dt = sim->optional_number("time_step_s", Range{0.0, 10.0, false, true})) c.base.model.scenario.dt = *dt;
-      if (const auto t = sim->optional_number("max_duration_s", kPositive)) c.base.model.scenario.max_duration = *t;
+      if (const auto dt = sim->optional_number("time_step_s", toml_reader::kTimeStep)) c.base.model.scenario.dt = *dt;
+      if (const auto t = sim->optional_number("max_duration_s", toml_reader::kMaxDuration)) c.base.model.scenario.max_duration = *t;
       sim->finish();
     }
 

@@ -119,6 +119,12 @@ std::optional<eng::Polygon> read_outline(Section& s) {
   const auto y = s.numbers("outline_y_m", kAny, 3);
   if (!x || !y || !check_same_length(s, "outline_x_m", x->size(), "outline_y_m", y->size()))
     return std::nullopt;
+  // the simplicity check below is O(n^2), the contact detection O(n) per step
+  if (x->size() > kMaxOutlineVertices) {
+    s.problem_at("outline_x_m", fmt::format("too many vertices (got {}, expected at most {})", x->size(),
+                                            kMaxOutlineVertices));
+    return std::nullopt;
+  }
   eng::Polygon p;
   for (std::size_t i = 0; i < x->size(); ++i) p.vertices.emplace_back((*x)[i], (*y)[i]);
   if (!check_outline(s, p)) return std::nullopt;

@@ -396,14 +396,32 @@ std::optional<std::string> read_text(const fs::path& path, std::string& error) {
     error = "is a directory";
     return std::nullopt;
   }
+  // a FIFO would block the open for ever, /dev/zero never end: regular files only
+  if (!fs::is_regular_file(st)) {
+    error = "not a regular file (got a FIFO, socket or device, expected a file)";
+    return std::nullopt;
+  }
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > kMaxInputFileBytes) {
+    error = fmt::format("too large (got {} bytes, expected at most {} MiB)", size, kMaxInputFileBytes >> 20);
+    return std::nullopt;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     error = std::error_code(errno, std::generic_category()).message();
     return std::nullopt;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  // read in blocks up to one byte past the cap: a file that grows while read is refused too
+  std::string text;
+  char block[65536];
+  while (in.read(block, sizeof block) || in.gcount() > 0) {
+    text.append(block, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxInputFileBytes) {
+      error = fmt::format("too large (got more than {} MiB)", kMaxInputFileBytes >> 20);
+      return std::nullopt;
+    }
+  }
+  return text;
 }
 
 }  // namespace

@@ -61,6 +61,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <limits>
 #include <optional>
@@ -134,6 +135,12 @@ constexpr Range kAny{};                                 // any finite number
 constexpr Range kPositive{0.0, kInf, false, true};      // > 0
 constexpr Range kNonNegative{0.0, kInf, true, true};    // >= 0
 constexpr Range kNonPositive{-kInf, 0.0, true, true};   // <= 0
+
+// The bounds on a run's steps that every file applies (scenarios/README.md, issue 18): a
+// step of at least 1 ms and a run of at most a day, so a run is at most 86.4 million steps
+// (an approach takes ~12 000 s in steps of 0.5 s); 1e-300 s would never end.
+constexpr Range kTimeStep{1e-3, 10.0, true, true};            // time_step_s [s]
+constexpr Range kMaxDuration{0.0, 86400.0, false, true};      // max_duration_s [s]
 
 // ---------------------------------------------------------------------------------------
 // sections
@@ -269,7 +276,13 @@ bool check_same_length(const Section& s, std::string_view axis_key, std::size_t 
 // ---------------------------------------------------------------------------------------
 // files
 
-/// Parses the TOML file at path. On failure records the problem and returns nullopt:
+/// The largest input file read [bytes]: 64 MiB, a thousand times the largest bundled one
+/// (issue 18: /dev/zero must not be read until memory runs out).
+constexpr std::uintmax_t kMaxInputFileBytes = std::uintmax_t{64} << 20;
+
+/// Parses the TOML file at path. Only a regular file of at most kMaxInputFileBytes is
+/// read (a FIFO, a device or a directory is `cannot open (not a regular file ...)`, before
+/// it is opened), and its nesting is checked first (parse_string). On failure records the problem and returns nullopt:
 /// `cannot open (<reason>)` at 0:0 in doc, or, when referenced_from is given, `cannot open
 /// "<file>" (<reason>)` at reference_key of the referencing section; `TOML syntax error:
 /// <description>` at the parser's position.

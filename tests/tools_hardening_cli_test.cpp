@@ -266,3 +266,67 @@ TEST_SUITE("tools/hardening: validate, then fail after creating a store") {
     }
   }
 }
+
+TEST_SUITE("tools/hardening: hangs") {
+  TEST_CASE("a FIFO, /dev/zero or a directory as an input file is refused before it is read") {
+    const Sandbox box;
+    const std::string fifo = box.path("fifo.toml");
+    REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+    for (const std::string& input : {fifo, std::string("/dev/zero"), box.path("scenarios")}) {
+      CAPTURE(input);
+      check_refused(box, "validate " + input, input + ":0:0:");
+      check_refused(box, "sim " + input, "cannot open");
+      check_refused(box, "trial turning --vessel " + input, "cannot open");
+      check_refused(box, "run " + input + " --db " + box.path("new.db"), "cannot open");
+    }
+    check_refused(box, "validate " + fifo, "not a regular file");
+    // a referenced file: the vessel's OCIMF table
+    const std::string vessel = box.path("scenarios/vessels/kvlcc2_ballast.toml");
+    edit(vessel, "ocimf_vlcc_ballast.toml\"", "../../fifo.toml\"");
+    check_refused(box, "validate " + vessel, "not a regular file");
+    check_refused(box, "sim " + box.path("scenarios/cases/calm.toml"), "not a regular file");
+  }
+
+  TEST_CASE("an input file above 64 MiB is refused without being read") {
+    const Sandbox box;
+    const std::string big = box.path("big.toml");
+    { std::ofstream(big) << "name = \"x\"\n"; }
+    fs::resize_file(big, (std::uintmax_t{64} << 20) + 1);  // sparse: no disk used
+    check_refused(box, "validate " + big, "too large");
+  }
+
+  TEST_CASE("time_step_s below 1 ms or max_duration_s above a day is refused (1e-300 would never end)") {
+    const Sandbox box;
+    const std::string scenario = box.path("tests/data/small_case.toml");
+    const std::string campaign = box.path("tests/data/small_campaign.toml");
+    edit(scenario, "time_step_s = 0.5", "time_step_s = 1e-300");
+    check_refused(box, "sim " + scenario, "time_step_s: out of range (got 1e-300, expected in [0.001, 10])");
+    check_refused(box, "matrix " + campaign, "time_step_s: out of range");
+    edit(scenario, "time_step_s = 1e-300", "time_step_s = 0.5");
+    edit(campaign, "time_step_s = 0.5", "time_step_s = 1e-300");
+    check_refused(box, "matrix " + campaign, campaign + ":");
+    check_refused(box, "matrix " + campaign, "simulation.time_step_s: out of range");
+    edit(campaign, "time_step_s = 1e-300", "time_step_s = 0.5");
+    edit(scenario, "max_duration_s = 2500.0", "max_duration_s = 1e300");
+    check_refused(box, "sim " + scenario, "max_duration_s: out of range");
+    check_refused(box, "trial turning --dt-s 1e-300 --vessel " + box.path("scenarios/vessels/kvlcc2.toml"), "--dt-s");
+  }
+
+  TEST_CASE("an outline of more than 10 000 vertices is refused at once (its check is O(n^2))") {
+    const Sandbox box;
+    std::string x = "outline_x_m = [", y = "outline_y_m = [";
+    const int n = 300000;
+    for (int i = 0; i < n; ++i) {  // a convex polygon: simple, only too large
+      const double a = 2.0 * 3.141592653589793 * i / n;
+      x += std::to_string(150.0 * std::cos(a)) + (i + 1 < n ? ", " : "]\n");
+      y += std::to_string(30.0 * std::sin(a)) + (i + 1 < n ? ", " : "]\n");
+    }
+    const std::string facility = box.path("scenarios/facilities/spread_fpso_west_africa.toml");
+    std::string text = slurp(facility);
+    const std::size_t xs = text.find("\noutline_x_m =") + 1, ye = text.find('\n', text.find("\noutline_y_m =") + 1);
+    REQUIRE(xs != 0);
+    text.replace(xs, ye + 1 - xs, x + y);
+    std::ofstream(facility, std::ios::binary | std::ios::trunc) << text;
+    check_refused(box, "validate " + facility, "outline_x_m: too many vertices (got 300000, expected at most 10000)");
+  }
+}

@@ -102,9 +102,9 @@ CLI::App* common(CLI::App* parent, const char* name, const char* help,
   cmd->add_option("--approach-speed-knots", o->speed_knots,
                   "Approach speed [knots] (default: the vessel's service speed)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--dt-s", o->dt_s, "Time step [s] (default 0.01 L/U)")->check(CLI::PositiveNumber);
-  cmd->add_option("--max-time-s", o->max_time_s, "Stop after this time [s] (default 100 L/U)")
-      ->check(CLI::PositiveNumber);
+  cmd->add_option("--dt-s", o->dt_s, "Time step [s] (default 0.01 L/U), in [0.001, 10]")->check(CLI::Range(1e-3, 10.0));
+  cmd->add_option("--max-time-s", o->max_time_s, "Stop after this time [s] (default 100 L/U), at most 86400")
+      ->check(CLI::PositiveNumber & CLI::Range(0.0, 86400.0));
   cmd->add_option("--water-depth-m", o->depth_m,
                   "Water depth [m] for the shallow-water correction (default: deep water)")
       ->check(CLI::PositiveNumber);
