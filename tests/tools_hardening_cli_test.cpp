@@ -330,3 +330,54 @@ TEST_SUITE("tools/hardening: hangs") {
     check_refused(box, "validate " + facility, "outline_x_m: too many vertices (got 300000, expected at most 10000)");
   }
 }
+
+TEST_SUITE("tools/hardening: the sqlite3 what-if route") {
+  TEST_CASE("probabilities a --set would refuse are refused when read from the store, naming table.column") {
+    struct Edit {
+      std::string sql, message;
+    };
+    const std::vector<Edit> edits = {
+        {"UPDATE failure_type SET probability_per_approach = 0.6",
+         "failure_type.probability_per_approach: the failure probabilities sum to more than 1 (got 1.2"},
+        {"UPDATE failure_type SET probability_per_approach = -0.1 WHERE name = 'engine'",
+         "failure_type.probability_per_approach: failure 'engine': not a probability (got -0.1"},
+        {"UPDATE failure_type SET probability_per_approach = 1e999 WHERE name = 'engine'",
+         "failure_type.probability_per_approach: failure 'engine': not a probability (got inf"},
+        {"UPDATE environment_cell SET probability = 108", "environment_cell.probability: cell"},
+        {"UPDATE environment_cell SET probability = 0.25", "environment_cell.probability: the leaf cells' "
+                                                          "probabilities do not sum to 1 (got 0.5"},
+        {"UPDATE environment_cell SET probability = 1e999 WHERE rowid = 1", "environment_cell.probability"},
+        {"UPDATE failure_position SET probability = 0.4 WHERE failure = 'engine'",
+         "failure_position.probability: failure 'engine': the campaign positions' probabilities do not sum to 1 (got 0.8"},
+        {"UPDATE failure_position SET probability = -1 WHERE failure = 'tug'", "failure_position.probability"},
+        {"UPDATE failure_position SET at_distance_m = -5 WHERE failure = 'tug'", "failure_position.at_distance_m"},
+        {"UPDATE environment_cell SET wind_sector = 2000000000 WHERE rowid = 1", "environment_cell.wind_sector"},
+    };
+    for (const Edit& e : edits) {
+      CAPTURE(e.sql);
+      const Sandbox box;
+      const std::string store = store_in(box, "S.db");
+      sql(store, e.sql);
+      check_refused(box, "query " + store, store + ": not a valid offrisk store: " + e.message);
+      check_refused(box, "query " + store, e.message);
+      check_refused(box, "query " + store + " --json", e.message);
+    }
+  }
+
+  TEST_CASE("an unknown status in outcome is a damaged store, exit 2") {
+    const Sandbox box;
+    const std::string store = store_in(box, "S.db");
+    sql(store, "UPDATE outcome SET status = 'sunk' WHERE rowid = 1");
+    check_refused(box, "query " + store, "outcome.status: unknown status (got 'sunk'");
+  }
+
+  TEST_CASE("a store with a table dropped or a dangling cell is a damaged store, exit 2, not SQLite's failure") {
+    for (const char* edit_sql : {"DROP TABLE trace_sample; DROP TABLE outcome", "UPDATE run_case SET cell_id = 99 WHERE rowid = 1"}) {
+      CAPTURE(edit_sql);
+      const Sandbox box;
+      const std::string store = store_in(box, "S.db");
+      sql(store, edit_sql);
+      check_refused(box, "query " + store, store + ": not a valid offrisk store: ");
+    }
+  }
+}
