@@ -2,6 +2,7 @@
 #include "db/database.hpp"
 
 #include <sqlite3.h>
+#include <sys/stat.h>
 
 #include <fmt/format.h>
 
@@ -31,10 +32,46 @@ std::string pragma_value(Database& db, std::string_view pragma) {
 Database::Database(const std::string& path, int busy_timeout_ms)
     : Database(path, OpenMode::kReadWriteCreate, busy_timeout_ms) {}
 
+namespace {
+
+// path as an SQLite URI filename (https://sqlite.org/uri.html): every byte but the
+// unreserved ones and '/' percent-encoded, so '?', '#' and '%' in a name stay the name's
+std::string uri_path(const std::string& path) {
+  std::string out;
+  for (const unsigned char c : path) {
+    if ((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '.' ||
+        c == '_' || c == '~' || c == '/') {
+      out += static_cast<char>(c);
+    } else {
+      out += fmt::format("%{:02X}", c);
+    }
+  }
+  return out;
+}
+
+bool exists(const std::string& path) {
+  struct stat info {};
+  return ::stat(path.c_str(), &info) == 0;
+}
+
+}  // namespace
+
+// A reader opens `file:PATH?mode=ro`, and adds `immutable=1` when no PATH-wal lies beside
+// the store (issue 18, db/README.md "The file"). A WAL-mode file read through an ordinary
+// read-only connection makes SQLite create PATH-wal and PATH-shm, which a reader cannot
+// remove when it closes, and fails outright in a folder the user cannot write. Without a
+// -wal file the store was closed cleanly (every offrisk connection keeps one while open), so
+// the file alone holds every commit and may be read as immutable: no lock, no side file.
+// With a -wal file a writer is (or was) at work: the ordinary read-only connection then
+// shares its -wal and -shm and reads one commit of it. The one risk is a writer that starts
+// on the store during an immutable read: SQLite cannot see it, so such a read may fail or
+// be inconsistent (never the store: the reader writes nothing); read again then.
 Database::Database(const std::string& path, OpenMode mode, int busy_timeout_ms) : path_(path) {
   const bool read_only = mode == OpenMode::kReadOnly;
-  const int access = read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
-  const int rc = sqlite3_open_v2(path.c_str(), &db_, access | SQLITE_OPEN_NOMUTEX | SQLITE_OPEN_EXRESCODE, nullptr);
+  const int access = read_only ? SQLITE_OPEN_READONLY | SQLITE_OPEN_URI : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+  const std::string name =
+      read_only ? "file:" + uri_path(path) + (exists(path + "-wal") ? "?mode=ro" : "?mode=ro&immutable=1") : path;
+  const int rc = sqlite3_open_v2(name.c_str(), &db_, access | SQLITE_OPEN_NOMUTEX | SQLITE_OPEN_EXRESCODE, nullptr);
   if (rc != SQLITE_OK) {
     // sqlite3_open_v2 hands back a handle even on failure (except out of memory)
     const std::string text = error_text(db_, path);

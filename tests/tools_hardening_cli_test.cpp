@@ -381,3 +381,47 @@ TEST_SUITE("tools/hardening: the sqlite3 what-if route") {
     }
   }
 }
+
+TEST_SUITE("tools/hardening: read-only commands") {
+  TEST_CASE("query, report, compare and export leave no -wal or -shm beside a cleanly closed store") {
+    const Sandbox box;
+    const std::string store = store_in(box, "S.db");
+    const std::string before = slurp(store);
+    for (const std::string& cmd : {"query " + store, "query " + store + " --json", "compare " + store + " " + store +
+                                       " --label a --label b", "report " + store + " --html " + box.path("r.html"),
+                                   "export " + store + " --dir " + box.path("csv")}) {
+      CAPTURE(cmd);
+      const Run r = run_offrisk(cmd);
+      CAPTURE(r.err);
+      CHECK(r.status == 0);
+      CHECK_FALSE(fs::exists(store + "-wal"));
+      CHECK_FALSE(fs::exists(store + "-shm"));
+      CHECK(slurp(store) == before);
+    }
+  }
+
+  TEST_CASE("a valid store in a folder the user cannot write is read") {
+    const Sandbox box;
+    const std::string store = store_in(box, "ro/S.db");
+    fs::permissions(box.path("ro"), fs::perms::owner_read | fs::perms::owner_exec);
+    const Run r = run_offrisk("query " + store);
+    CAPTURE(r.err);
+    CHECK(r.status == 0);
+    CHECK(contains(r.out, "per approach"));
+    CHECK_FALSE(fs::exists(store + "-wal"));
+    if (geteuid() == 0) MESSAGE("run as root: the folder's permissions do not bind; only the side files are checked");
+  }
+
+  TEST_CASE("a store with a writer's -wal beside it is read through it (a running campaign)") {
+    const Sandbox box;
+    const std::string store = store_in(box, "S.db");
+    sqlite3* writer = nullptr;  // an open connection in WAL mode keeps S.db-wal
+    REQUIRE(sqlite3_open_v2(store.c_str(), &writer, SQLITE_OPEN_READWRITE, nullptr) == SQLITE_OK);
+    REQUIRE(sqlite3_exec(writer, "UPDATE campaign SET name = 'renamed'", nullptr, nullptr, nullptr) == SQLITE_OK);
+    REQUIRE(fs::exists(store + "-wal"));
+    const Run r = run_offrisk("query " + store + " --json");
+    sqlite3_close(writer);
+    CAPTURE(r.err);
+    CHECK(r.status == 0);
+  }
+}
