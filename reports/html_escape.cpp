@@ -5,10 +5,36 @@
 
 namespace offrisk::reports {
 
+namespace {
+
+// the code point of the bidirectional control at s[i] in UTF-8 (U+200E, U+200F, U+202A to
+// U+202E, U+2066 to U+2069: E2 80 8E/8F, E2 80 AA-AE, E2 81 A6-A9), or 0
+unsigned bidi_control_at(std::string_view s, std::size_t i) {
+  if (i + 2 >= s.size() || s[i] != '\xE2') return 0;
+  const auto b1 = static_cast<unsigned char>(s[i + 1]), b2 = static_cast<unsigned char>(s[i + 2]);
+  const unsigned cp = 0x2000u + ((b1 & 0x3Fu) << 6) + (b2 & 0x3Fu);
+  if (b1 == 0x80 && (b2 == 0x8E || b2 == 0x8F || (b2 >= 0xAA && b2 <= 0xAE))) return cp;
+  if (b1 == 0x81 && b2 >= 0xA6 && b2 <= 0xA9) return cp;
+  return 0;
+}
+
+}  // namespace
+
 std::string html_escape(std::string_view s) {
   std::string out;
   out.reserve(s.size());
-  for (const char c : s) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    // a character reference would still reorder the text (U+202E shows "exe.txt" as
+    // "txt.exe"): a bidirectional control is shown by its name instead
+    if (const unsigned cp = bidi_control_at(s, i)) {
+      static const char* hex = "0123456789ABCDEF";
+      out += "[U+";
+      for (int shift = 12; shift >= 0; shift -= 4) out += hex[(cp >> shift) & 0xFu];
+      out += ']';
+      i += 2;
+      continue;
+    }
     switch (c) {
       case '&': out += "&amp;"; break;
       case '<': out += "&lt;"; break;

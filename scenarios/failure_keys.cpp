@@ -1,6 +1,10 @@
 // Failure-model keys; see failure_keys.hpp.
 #include "scenarios/failure_keys.hpp"
 
+#include <cmath>
+
+#include <fmt/format.h>
+
 #include "engine/autopilot.hpp"
 #include "engine/units.hpp"
 
@@ -19,7 +23,10 @@ void read_failure_parameters(toml_reader::Section& s, engine::FailureParams& p) 
   set("clear_time_s", p.clear_time, 1.0, kPositive);
   set("human_delay_s", p.human_delay, 1.0, kPositive);
   if (const auto i = s.optional_number("tug_index", Range{0.0, eng::kMaxTugs - 1.0, true, true})) {
-    p.tug = static_cast<int>(*i);
+    if (*i != std::floor(*i))
+      s.problem_at("tug_index", fmt::format("not an integer (got {}, expected 0 to {})", *i, eng::kMaxTugs - 1));
+    else
+      p.tug = static_cast<int>(*i);
   }
   set("squall_peak_knots", p.squall_peak_speed, eng::kKnot, kNonNegative);
   set("squall_from_deg", p.squall_from, eng::kDeg, kAngle);

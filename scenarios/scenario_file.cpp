@@ -173,7 +173,7 @@ void read_autopilot(Section& root, eng::AutopilotParams& p) {
 
 // [failure]: the failure of this run and the parameters of every failure model (defaults
 // in engine/failure.hpp, assumptions)
-void read_failure(Section& root, eng::FailureSpec& f) {
+void read_failure(Section& root, eng::FailureSpec& f, std::size_t tugs) {
   auto s = root.table("failure", false);
   if (!s) return;
   if (const auto type = s->optional_choice("type", {"none", "engine", "rudder", "rudder_hard_over", "human",
@@ -186,6 +186,11 @@ void read_failure(Section& root, eng::FailureSpec& f) {
     s->missing("at_distance_m", "a number >= 0, or at_time_s");
   }
   read_failure_parameters(*s, f.p);
+  // the tug that loses its line must be one of this scenario's
+  if (s->has("tug_index") && static_cast<std::size_t>(f.p.tug) >= tugs)
+    s->problem_at("tug_index", fmt::format("no such tug (got {}, expected {}: the scenario has {} [[tug]])", f.p.tug,
+                                           tugs == 0 ? std::string("no tug_index") : fmt::format("0 to {}", tugs - 1),
+                                           tugs));
   s->finish();
 }
 
@@ -231,7 +236,7 @@ std::vector<Problem> read_scenario(const std::filesystem::path& path, Scenario& 
     read_environment(root, m.vessel, out.run.env);
     read_approach(root, m.scenario);
     read_autopilot(root, m.autopilot);
-    read_failure(root, out.run.failure);
+    read_failure(root, out.run.failure, m.tugs.size());
   });
 }
 

@@ -85,6 +85,12 @@ TEST_SUITE("reports/html_escape") {
     CHECK(reports::html_escape("plain 1.5 m/s") == "plain 1.5 m/s");
   }
 
+  TEST_CASE("html text shows a bidirectional control by name, so it cannot reorder the text") {
+    CHECK(reports::html_escape("evil\u202Etxt.exe") == "evil[U+202E]txt.exe");
+    CHECK(reports::html_escape("\u2066a\u2069 \u200F") == "[U+2066]a[U+2069] [U+200F]");
+    CHECK(reports::html_escape("\u2030 \u00e9 \u2028") == "\u2030 \u00e9 \u2028");  // other text is left alone
+  }
+
   TEST_CASE("json inside a script writes <, >, & and the line separators as escapes") {
     CHECK(reports::script_safe_json(R"({"name": "</script><!-- & \u2028"})") ==
           R"({"name": "\u003c/script\u003e\u003c!-- \u0026 \u2028"})");

@@ -425,3 +425,50 @@ TEST_SUITE("tools/hardening: read-only commands") {
     CHECK(r.status == 0);
   }
 }
+
+TEST_SUITE("tools/hardening: status and message") {
+  TEST_CASE("an unknown command is exit 2 naming it, also with --help") {
+    for (const char* args : {"frobnicate", "nosuch --help", "nosuch x.toml"}) {
+      CAPTURE(args);
+      const Run r = run_offrisk(args);
+      CHECK(r.status == 2);
+      CHECK(contains(r.err, "offrisk: unknown command '"));
+      CHECK(contains(r.err, "expected one of: validate"));
+      CHECK(r.out.empty());
+    }
+  }
+
+  TEST_CASE("sim --at-distance-m nan, or without a failure to place, is refused") {
+    const Sandbox box;
+    const std::string calm = box.path("scenarios/cases/calm.toml");
+    check_refused(box, "sim " + calm + " --failure engine --at-distance-m nan", "--at-distance-m");
+    check_refused(box, "sim " + calm + " --at-distance-m 300", "--at-distance-m: no failure to place");
+    check_refused(box, "sim " + calm + " --at-time-s 300", "--at-time-s: no failure to place");
+  }
+
+  TEST_CASE("a tug_index beyond the scenario's tugs, or not an integer, is refused at its key") {
+    const Sandbox box;
+    const std::string calm = box.path("scenarios/cases/calm.toml");
+    std::ofstream(calm, std::ios::app) << "\n[failure]\ntype = \"tug\"\nat_distance_m = 300.0\ntug_index = 3\n";
+    check_refused(box, "sim " + calm, "failure.tug_index: no such tug (got 3, expected 0 to 0: the scenario has 1 [[tug]])");
+    edit(calm, "tug_index = 3", "tug_index = 0.5");
+    check_refused(box, "sim " + calm, "failure.tug_index: not an integer (got 0.5");
+  }
+
+  TEST_CASE("a file name with a newline cannot forge a line of the report") {
+    const Sandbox box;
+    const std::string name = box.write("a\nforged.toml:1:1: x", "nonsense = 1\n");
+    const Run r = run_offrisk("validate '" + name + "'");
+    CHECK(r.status == 2);
+    CAPTURE(r.err);
+    CHECK(contains(r.err, "a\\nforged.toml:1:1: x:"));
+    // every line of the report is a problem of that file: it starts with the folder's path
+    std::size_t start = 0;
+    while (start < r.err.size()) {
+      const std::size_t end = r.err.find('\n', start);
+      CHECK(r.err.compare(start, box.root.string().size(), box.root.string()) == 0);
+      if (end == std::string::npos) break;
+      start = end + 1;
+    }
+  }
+}

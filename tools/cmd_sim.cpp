@@ -1,8 +1,10 @@
 // offrisk sim SCENARIO.toml [--json] [--trace F.csv]: one fast-time run (cli.md).
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -46,6 +48,13 @@ void run_sim(const SimOptions& o) {
     f.at_distance.reset();
     f.at_time.reset();
   }
+  // NaN passes CLI11's NonNegativeNumber (every comparison with it is false)
+  for (const auto& [flag, v] : {std::pair{"--at-distance-m", o.at_distance_m}, std::pair{"--at-time-s", o.at_time_s}})
+    if (v && !std::isfinite(*v))
+      throw UsageError(fmt::format("{}: not a finite number (got {}, expected a number >= 0)", flag, *v));
+  if ((o.at_distance_m || o.at_time_s) && f.type == engine::FailureType::kNone)
+    throw UsageError(fmt::format("{}: no failure to place (give --failure TYPE, or a type in the scenario's [failure])",
+                                 o.at_distance_m ? "--at-distance-m" : "--at-time-s"));
   if (o.at_distance_m) f.at_distance = o.at_distance_m;
   if (o.at_time_s) f.at_time = o.at_time_s;
   if (f.type != engine::FailureType::kNone && !f.at_distance && !f.at_time) {

@@ -47,6 +47,20 @@ int main(int argc, char** argv) {
   tools::register_refine(app);
   tools::register_limits(app);
   tools::register_compare(app);
+  // a first word that is no subcommand: CLI11 would say "A subcommand is required", or,
+  // followed by --help, print the main help with exit status 0
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      if (!quiet) std::fprintf(stderr, "offrisk: unknown command '%s' (expected one of: %s; see offrisk --help)\n", argv[1], names.c_str());
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);  // subcommand callbacks run inside parse()
   } catch (const CLI::Success& e) {
