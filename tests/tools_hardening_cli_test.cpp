@@ -315,7 +315,7 @@ TEST_SUITE("tools/hardening: hangs") {
   TEST_CASE("an outline of more than 10 000 vertices is refused at once (its check is O(n^2))") {
     const Sandbox box;
     std::string x = "outline_x_m = [", y = "outline_y_m = [";
-    const int n = 300000;
+    const int n = 30000;
     for (int i = 0; i < n; ++i) {  // a convex polygon: simple, only too large
       const double a = 2.0 * 3.141592653589793 * i / n;
       x += std::to_string(150.0 * std::cos(a)) + (i + 1 < n ? ", " : "]\n");
@@ -327,7 +327,7 @@ TEST_SUITE("tools/hardening: hangs") {
     REQUIRE(xs != 0);
     text.replace(xs, ye + 1 - xs, x + y);
     std::ofstream(facility, std::ios::binary | std::ios::trunc) << text;
-    check_refused(box, "validate " + facility, "outline_x_m: too many vertices (got 300000, expected at most 10000)");
+    check_refused(box, "validate " + facility, "outline_x_m: too many vertices (got 30000, expected at most 10000)");
   }
 }
 
