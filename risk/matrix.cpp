@@ -41,11 +41,12 @@ Matrix expand_matrix(const scenarios::Campaign& c) {
   for (const scenarios::CampaignFailure& f : c.failures) m.positions = std::max(m.positions, static_cast<int>(f.at_distance.size()));
   double no_failure = 1.0;  // the reference run stands for "no failure happens" (risk/query.hpp)
   for (const scenarios::CampaignFailure& f : c.failures) no_failure -= f.probability;
+  const std::uint64_t inputs = inputs_key(c);  // once, not per Case
   for (std::size_t e = 0; e < m.cells.size(); ++e) {
     RunCase ref;
     ref.cell = static_cast<int>(e);
     ref.weight = m.cells[e].probability * no_failure;
-    ref.key = case_key(c, make_case(c, m.cells[e], ref));
+    ref.key = case_key(inputs, c, make_case(c, m.cells[e], ref));
     m.cases.push_back(ref);
     ++m.reference_runs;
     for (const scenarios::CampaignFailure& f : c.failures) {
@@ -56,7 +57,7 @@ Matrix expand_matrix(const scenarios::Campaign& c) {
         rc.position = static_cast<int>(k);
         rc.at_distance = f.at_distance[k];
         rc.weight = m.cells[e].probability * f.probability * f.position_probability[k];
-        rc.key = case_key(c, make_case(c, m.cells[e], rc));
+        rc.key = case_key(inputs, c, make_case(c, m.cells[e], rc));
         m.cases.push_back(rc);
         ++m.failure_runs;
       }
@@ -74,9 +75,18 @@ engine::ApproachCase make_case(const scenarios::Campaign& c, const EnvironmentCe
   return run;
 }
 
-std::uint64_t case_key(const scenarios::Campaign& c, const engine::ApproachCase& run) {
+std::uint64_t inputs_key(const scenarios::Campaign& c) {
   std::uint64_t h = fnv1a(kFnvOffset, kEngineModelVersion);
   for (const scenarios::InputFile& f : c.inputs) h = fnv1a(h, f.content);  // contents, not paths
+  return h;
+}
+
+std::uint64_t case_key(const scenarios::Campaign& c, const engine::ApproachCase& run) {
+  return case_key(inputs_key(c), c, run);
+}
+
+std::uint64_t case_key(std::uint64_t inputs, const scenarios::Campaign& c, const engine::ApproachCase& run) {
+  std::uint64_t h = inputs;
   const engine::ApproachScenario& s = c.base.model.scenario;
   const engine::Environment& e = run.env;
   const engine::FailureParams& p = run.failure.p;

@@ -60,6 +60,13 @@ constexpr std::uint64_t kFnvOffset = 0xcbf29ce484222325ull;  ///< its offset bas
 /// 17 significant digits, so equal inputs give equal keys on every machine.
 std::uint64_t case_key(const scenarios::Campaign& c, const engine::ApproachCase& run);
 
+/// The part of every case key that only the campaign decides (kEngineModelVersion and the
+/// input files' contents), for case_key(inputs, c, run): hashing every input file once
+/// per Case took minutes for a 10^7-run campaign (issue 18).
+std::uint64_t inputs_key(const scenarios::Campaign& c);
+/// case_key(c, run), with inputs = inputs_key(c) computed once for all the Cases.
+std::uint64_t case_key(std::uint64_t inputs, const scenarios::Campaign& c, const engine::ApproachCase& run);
+
 /// The key as 16 lowercase hex digits (the store's text form).
 std::string key_text(std::uint64_t key);
 

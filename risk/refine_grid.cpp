@@ -186,6 +186,7 @@ Matrix runnable_matrix(const scenarios::Campaign& c, const Matrix& round_one, co
   }
   m.failure_types = static_cast<int>(t.failures.size());
   for (const RefineFailure& f : t.failures) m.positions = std::max(m.positions, static_cast<int>(f.positions.size()));
+  const std::uint64_t inputs = inputs_key(c);  // once, not per Case
   for (const RefineCase& x : t.cases) {
     RunCase rc;
     rc.cell = x.cell;
@@ -199,7 +200,7 @@ Matrix runnable_matrix(const scenarios::Campaign& c, const Matrix& round_one, co
     } else {
       ++m.reference_runs;
     }
-    rc.key = case_key(c, make_case(c, m.cells[static_cast<std::size_t>(x.cell)], rc));
+    rc.key = case_key(inputs, c, make_case(c, m.cells[static_cast<std::size_t>(x.cell)], rc));
     m.cases.push_back(rc);
   }
   return m;
