@@ -13,8 +13,11 @@ function(offrisk_test name)
   target_compile_definitions(${name} PRIVATE OFFRISK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              OFFRISK_BINARY="$<TARGET_FILE:offrisk>")
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-  doctest_discover_tests(${name} ADD_LABELS 0)
+  # a ctest test whose filter matches no test case (a name with ';' splits in two) must
+  # fail, not pass having run nothing (issue 18, item 7)
+  doctest_discover_tests(${name} ADD_LABELS 0 PROPERTIES FAIL_REGULAR_EXPRESSION "${OFFRISK_NO_TEST_RAN}")
 endfunction()
+set(OFFRISK_NO_TEST_RAN "test cases: *0 *[|]")  # doctest's summary when its filter matched nothing
 
 offrisk_test(offrisk_engine_tests
   engine_approach_test.cpp
@@ -120,3 +123,9 @@ foreach(mode charts hostile compare)
                    $<TARGET_FILE:offrisk_make_report_store> ${CMAKE_CURRENT_BINARY_DIR}/report_browser_${mode} ${mode})
   set_tests_properties(${_name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS browser)
 endforeach()
+
+# the rule above, checked: an invocation whose filter matches no test case must fail
+add_test(NAME "ctest: a doctest filter that matches no test case fails, it does not pass having run nothing"
+         COMMAND offrisk_db_tests "--test-case=no test case has this name")
+set_tests_properties("ctest: a doctest filter that matches no test case fails, it does not pass having run nothing"
+                     PROPERTIES FAIL_REGULAR_EXPRESSION "${OFFRISK_NO_TEST_RAN}" WILL_FAIL TRUE)

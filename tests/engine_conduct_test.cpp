@@ -42,7 +42,7 @@ TEST_SUITE("engine/conduct") {
     CHECK(c.per_hour(c.telegraph_changes) == doctest::Approx(4.0));
   }
 
-  TEST_CASE("ahead, stop, astern is one reversal of the shaft; stop alone is none") {
+  TEST_CASE("ahead, stop, astern is one reversal of the shaft, and stop alone is none") {
     const Conduct c = tally_hour(
         [](int s) { return s < 1000 ? kStop + 1 : (s < 2000 ? kStop : kStop - 1); },
         [](int) { return 1e5; });

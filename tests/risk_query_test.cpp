@@ -222,7 +222,7 @@ TEST_SUITE("risk/query") {
     CHECK_CLOSE(r.unassessed_probability, 0.006);
   }
 
-  TEST_CASE("a speed on a bin edge goes into the bin it opens; faster than 3 m/s into the last") {
+  TEST_CASE("a speed on a bin edge goes into the bin it opens, and faster than 3 m/s into the last") {
     RiskTable t = paper_table();
     t.cases.resize(2);  // A ref, A engine@1000 (a collision of weight 0.0045)
     for (int k = 0; k <= 30; ++k) {
