@@ -41,9 +41,9 @@ void read_environment(Section& root, eng::Vessel& vessel, eng::Environment& env)
   env.waves_from = s->number("waves_from_deg", kAngle).value_or(0.0) * eng::kDeg;
   if (const auto depth = s->optional_number("water_depth_m", kPositive)) {
     if (*depth <= vessel.draught) {
-      s->problem_at("water_depth_m", "out of range (got " + std::to_string(*depth) +
-                                         ", expected > the vessel's draught " +
-                                         std::to_string(vessel.draught) + ")");
+      // {} is the shortest form that reads back: std::to_string printed 1e308 as 309 digits
+      s->problem_at("water_depth_m", fmt::format("out of range (got {}, expected > the vessel's draught {})", *depth,
+                                                 vessel.draught));
     } else {
       eng::apply_shallow_water(vessel, *depth);
     }

@@ -455,6 +455,18 @@ TEST_SUITE("tools/hardening: status and message") {
     check_refused(box, "sim " + calm, "failure.tug_index: not an integer (got 0.5");
   }
 
+  TEST_CASE("a water depth not above the vessel's draught is refused at its key, its numbers in their short form") {
+    const Sandbox box;
+    const std::string scenario = box.path("tests/data/small_case.toml");
+    edit(scenario, "waves_from_deg = 0.0", "waves_from_deg = 0.0\nwater_depth_m = 10.0");
+    check_refused(box, "sim " + scenario, "environment.water_depth_m: out of range (got 10, expected > the vessel's draught");
+    edit(scenario, "water_depth_m = 10.0", "water_depth_m = 1e-300");
+    const Run r = run_offrisk("validate " + scenario);
+    CHECK(r.status == 2);
+    CHECK(contains(r.err, "(got 1e-300, expected"));
+    CHECK(r.err.size() < 300);  // no number written out in 300 digits
+  }
+
   TEST_CASE("a file name with a newline cannot forge a line of the report") {
     const Sandbox box;
     const std::string name = box.write("a\nforged.toml:1:1: x", "nonsense = 1\n");
