@@ -247,6 +247,12 @@ TEST_SUITE("engine/contact") {
     REQUIRE(c);
     CHECK(c->tau == 0.0);
     CHECK(std::abs(c->normal_n.norm() - 1.0) < 1e-12);
+    // the normal points OUT of the obstacle, towards the ship: the wall's face at x = 90
+    // faces -x (an inward normal would make the ship's 1 m/s into the wall an impact of 0)
+    CHECK(c->normal_n.x() < -0.999);
+    State moving = State::Zero();
+    moving[kU] = 1.0;  // ahead at 1 m/s, heading north: into the wall
+    CHECK(contact_velocity(moving, c->point_n, c->normal_n).normal_speed > 0.99);
   }
 
   TEST_CASE("the added-mass factor is 0.4 for a sideways contact and 0.1 for a bow or stern contact") {

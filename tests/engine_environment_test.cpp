@@ -43,6 +43,27 @@ TEST_SUITE("engine/environment") {
     CHECK(mirror.wind.z() == doctest::Approx(-beam.wind.z()));
   }
 
+  TEST_CASE("the OCIMF yaw moment is the fore and aft forces at their perpendiculars with its sign (N = x Y)") {
+    const Vessel v = bundled_vessel("kvlcc2");
+    Environment env;
+    env.wind_speed = 20.0;
+    env.wind_from = 30.0 * kDeg;  // ship heading north: 30 deg on the starboard bow
+    const double q = 0.5 * env.rho_air * 400.0;
+    const double theta = kPi - 30.0 * kDeg;  // OCIMF's angle from the stern
+    const double yf = -v.wind.ocimf.cy_fore(theta) * q * v.wind.lateral_area;  // at the fore perpendicular
+    const double ya = -v.wind.ocimf.cy_aft(theta) * q * v.wind.lateral_area;   // at the aft one
+    const Loads bow = at_rest(v, env);
+    CHECK(bow.wind.y() == doctest::Approx(yf + ya));
+    // N = x Y: +L/2 for the fore force, -L/2 for the aft one; r > 0 turns the bow to starboard
+    CHECK(bow.wind.z() == doctest::Approx(0.5 * v.length * (yf - ya)));
+    // the loaded KVLCC2's table puts more of a 30 deg bow wind aft (the accommodation):
+    // the stern goes to port, the bow up into the wind
+    CHECK(ya < yf);
+    CHECK(bow.wind.z() > 0.0);
+    env.wind_from = -30.0 * kDeg;  // the port bow: the mirror image
+    CHECK(at_rest(v, env).wind.z() == doctest::Approx(-bow.wind.z()));
+  }
+
   TEST_CASE("in ballast the same beam wind pushes KVLCC2 sideways much harder, and the same beam current less, than loaded") {
     const Vessel loaded = bundled_vessel("kvlcc2");
     const Vessel ballast = bundled_vessel("kvlcc2_ballast");

@@ -2,8 +2,10 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 
+#include "engine/rk4.hpp"
 #include "engine/trials.hpp"
 #include "engine/units.hpp"
 #include "engine/vessel.hpp"
@@ -80,6 +82,24 @@ TEST_SUITE("engine/vessel") {
     CHECK(e1 < 0.002 * fine);  // reference-data.md: results do not change between 0.05 s and 1 s
     CHECK(e2 < e1);
     CHECK(e4 < e2);
+  }
+
+  TEST_CASE("rk4_step is fourth order: halving the step divides the error by 16") {
+    // x' = x cos t from x(0) = 1 (non-autonomous, so the stage times matter too): x = e^sin t
+    const auto f = [](double t, const double& x) { return x * std::cos(t); };
+    const auto error = [&](int steps) {
+      const double h = 2.0 / steps;
+      double x = 1.0;
+      for (int i = 0; i < steps; ++i) x = rk4_step(f, i * h, x, h);
+      return std::abs(x - std::exp(std::sin(2.0)));
+    };
+    // a scheme of lower order (k3 built from k1, say) gives 2, 4 or 8 here
+    for (const int n : {10, 20, 40}) {
+      CAPTURE(n);
+      const double ratio = error(n) / error(2 * n);
+      CHECK(ratio > 14.0);
+      CHECK(ratio < 18.0);
+    }
   }
 
   TEST_CASE("repeated runs are bitwise identical") {
