@@ -81,9 +81,11 @@ struct Context {
 void read_particulars(Section& root, const Context& c, eng::Vessel& v) {
   auto s = root.table("particulars", true);
   if (!s) return;
-  v.length = s->number("length_pp_m", kPositive).value_or(0.0);
-  v.beam = s->number("beam_m", kPositive).value_or(0.0);
-  v.draught = s->number("draught_m", kPositive).value_or(0.0);
+  // plausible upper bounds (issue 18): twice the largest ship built, so that an absurd
+  // length is blamed on itself, not on a key compared with it (wind.length_overall_m)
+  v.length = s->number("length_pp_m", Range{0.0, 1000.0, false, true}).value_or(0.0);
+  v.beam = s->number("beam_m", Range{0.0, 200.0, false, true}).value_or(0.0);
+  v.draught = s->number("draught_m", Range{0.0, 100.0, false, true}).value_or(0.0);
   // by the stern positive; both end draughts d -+ trim/2 must stay > 0
   v.trim = s->optional_number("trim_m", v.draught > 0.0
                                             ? Range{-2.0 * v.draught, 2.0 * v.draught, false, false}

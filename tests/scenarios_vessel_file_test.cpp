@@ -311,7 +311,7 @@ TEST_SUITE("scenarios/vessel_file") {
     const auto problems = problem_lines(data_file("bad_negative_length.toml"));
     REQUIRE(problems.size() == 1);
     CHECK(contains(problems[0], "bad_negative_length.toml:5:15: particulars.length_pp_m: "
-                                "out of range (got -320, expected > 0)"));
+                                "out of range (got -320, expected in (0, 1000])"));
   }
 
   TEST_CASE("a trim of more than twice the draught is an error giving the value and the range") {
@@ -371,7 +371,7 @@ TEST_SUITE("scenarios/vessel_file") {
       CHECK(e.problems().size() == 4);
       const std::string what = e.what();
       CHECK(std::count(what.begin(), what.end(), '\n') == 3);  // one line per problem
-      CHECK(contains(what, "bad_several.toml:7:13: particulars.draught_m: out of range (got -20.8, expected > 0)"));
+      CHECK(contains(what, "bad_several.toml:7:13: particulars.draught_m: out of range (got -20.8, expected in (0, 100])"));
     }
   }
 

@@ -467,6 +467,15 @@ TEST_SUITE("tools/hardening: status and message") {
     CHECK(r.err.size() < 300);  // no number written out in 300 digits
   }
 
+  TEST_CASE("an absurd length_pp_m is blamed on itself, not on a key compared with it") {
+    const Sandbox box;
+    const std::string vessel = box.path("scenarios/vessels/kvlcc2.toml");
+    edit(vessel, "\nlength_pp_m = ", "\nlength_pp_m = 1e308 #");
+    check_refused(box, "validate " + vessel, "particulars.length_pp_m: out of range (got 1e+308, expected in (0, 1000])");
+    const Run r = run_offrisk("validate " + vessel);
+    CHECK_FALSE(contains(r.err, "length_overall_m"));
+  }
+
   TEST_CASE("a file name with a newline cannot forge a line of the report") {
     const Sandbox box;
     const std::string name = box.write("a\nforged.toml:1:1: x", "nonsense = 1\n");
