@@ -130,7 +130,12 @@ void read_directions(Section& root, LimitStudy& out) {
   } else if (!has_count && !has_list) {
     s->missing("count", "an integer >= 1, or relative_from_deg");
   }
-  if (const auto count = s->optional_integer("count", 1)) {
+  // at most one direction per degree (issue 18: 10^12 would exhaust memory before a run)
+  constexpr long long kMaxDirections = 360;
+  const auto count = s->optional_integer("count", 1);
+  if (count && *count > kMaxDirections)
+    s->problem_at("count", fmt::format("out of range (got {}, expected 1 to {})", *count, kMaxDirections));
+  else if (count) {
     for (long long i = 0; i < *count; ++i) out.directions_deg.push_back(360.0 * static_cast<double>(i) / static_cast<double>(*count));
   }
   if (const auto list = s->optional_numbers("relative_from_deg", kAngle, 1)) {
@@ -169,6 +174,8 @@ void read_magnitude(Section& root, MagnitudeScaling& m) {
   s->finish();
 }
 
+constexpr double kMaxBrackets = 1000.0;  // max_magnitude / bracket_step
+
 void read_search(Section& root, LimitSearchSpec& out) {
   auto s = root.table("search", true);
   if (!s) return;
@@ -182,6 +189,11 @@ void read_search(Section& root, LimitSearchSpec& out) {
   out.check_margin = s->optional_number("check_margin", kRelative).value_or(0.0);
   if (step && max && *max < *step) {
     s->problem_at("max_magnitude", fmt::format("out of order (got {:g}, expected >= bracket_step = {:g})", *max, *step));
+  } else if (step && max && *max / *step > kMaxBrackets) {
+    // each bracket is a run per job: 1e-300 would never end (issue 18)
+    s->problem_at("bracket_step", fmt::format("too small for max_magnitude (got {:g} brackets up to {:g}, expected at "
+                                              "most {:g})",
+                                              *max / *step, *max, kMaxBrackets));
   }
   if (step && tolerance && *tolerance >= *step) {
     s->problem_at("tolerance", fmt::format("out of range (got {:g}, expected < bracket_step = {:g})", *tolerance, *step));

@@ -467,6 +467,17 @@ TEST_SUITE("tools/hardening: status and message") {
     CHECK(r.err.size() < 300);  // no number written out in 300 digits
   }
 
+  TEST_CASE("a limits file's direction count beyond 360 is refused at its key before anything is allocated") {
+    const Sandbox box;
+    const std::string limits = box.path("scenarios/limits/west_africa_spread.toml");
+    edit(limits, "count = 12", "count = 1000000000000");
+    check_refused(box, "validate " + limits, "directions.count: out of range (got 1000000000000, expected 1 to 360)");
+    check_refused(box, "limits " + limits, "directions.count: out of range");
+    edit(limits, "count = 1000000000000", "count = 12");
+    edit(limits, "bracket_step = 0.5", "bracket_step = 1e-300");
+    check_refused(box, "validate " + limits, "search.bracket_step: too small for max_magnitude");
+  }
+
   TEST_CASE("an absurd length_pp_m is blamed on itself, not on a key compared with it") {
     const Sandbox box;
     const std::string vessel = box.path("scenarios/vessels/kvlcc2.toml");
