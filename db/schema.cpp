@@ -22,6 +22,7 @@
 #include "db/schema.hpp"
 
 #include <filesystem>
+#include <string_view>
 #include <system_error>
 
 #include <sys/stat.h>
@@ -428,6 +429,10 @@ void check_store(Database& db) {
     Statement st(db, "SELECT 1 FROM sqlite_schema WHERE type = 'table' AND name = 'campaign'");
     has_campaign = st.step();
   } catch (const DbError& e) {
+    // an SQLite file cut short or damaged is no foreign file: say so (issue 18)
+    if (std::string_view(e.what()).find("malformed") != std::string_view::npos)
+      throw NotAStore(fmt::format("{}: not a valid offrisk store: the file is damaged or cut short (SQLite: {})",
+                                  db.path(), e.what()));
     throw NotAStore(fmt::format("{}: not an offrisk store ({})", db.path(), e.what()));
   }
   if (version == 0 || !has_campaign)

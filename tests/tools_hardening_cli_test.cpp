@@ -371,6 +371,13 @@ TEST_SUITE("tools/hardening: the sqlite3 what-if route") {
     check_refused(box, "query " + store, "outcome.status: unknown status (got 'sunk'");
   }
 
+  TEST_CASE("a store cut short is called damaged, not a foreign file") {
+    const Sandbox box;
+    const std::string store = store_in(box, "S.db");
+    fs::resize_file(store, fs::file_size(store) / 2);
+    check_refused(box, "query " + store, store + ": not a valid offrisk store: the file is damaged or cut short");
+  }
+
   TEST_CASE("a store with a table dropped or a dangling cell is a damaged store, exit 2, not SQLite's failure") {
     for (const char* edit_sql : {"DROP TABLE trace_sample; DROP TABLE outcome", "UPDATE run_case SET cell_id = 99 WHERE rowid = 1"}) {
       CAPTURE(edit_sql);
