@@ -41,9 +41,9 @@ void read_environment(Section& root, eng::Vessel& vessel, eng::Environment& env)
   env.waves_from = s->number("waves_from_deg", kAngle).value_or(0.0) * eng::kDeg;
   if (const auto depth = s->optional_number("water_depth_m", kPositive)) {
     if (*depth <= vessel.draught) {
-      s->problem_at("water_depth_m", "out of range (got " + std::to_string(*depth) +
-                                         ", expected > the vessel's draught " +
-                                         std::to_string(vessel.draught) + ")");
+      // {} is the shortest form that reads back: std::to_string printed 1e308 as 309 digits
+      s->problem_at("water_depth_m", fmt::format("out of range (got {}, expected > the vessel's draught {})", *depth,
+                                                 vessel.draught));
     } else {
       eng::apply_shallow_water(vessel, *depth);
     }
@@ -98,8 +98,8 @@ void read_approach(Section& root, eng::ApproachScenario& a) {
     }
   }
   a.area_radius = s->number("area_radius_m", kPositive).value_or(1.0);
-  a.dt = s->number("time_step_s", Range{0.0, 10.0, false, true}).value_or(0.5);
-  a.max_duration = s->number("max_duration_s", kPositive).value_or(1.0);
+  a.dt = s->number("time_step_s", toml_reader::kTimeStep).value_or(0.5);
+  a.max_duration = s->number("max_duration_s", toml_reader::kMaxDuration).value_or(1.0);
   a.trace_interval = s->optional_number("trace_interval_s", kPositive).value_or(10.0);
   s->finish();
 }
@@ -181,7 +181,7 @@ void read_autopilot(Section& root, eng::AutopilotParams& p) {
 
 // [failure]: the failure of this run and the parameters of every failure model (defaults
 // in engine/failure.hpp, assumptions)
-void read_failure(Section& root, eng::FailureSpec& f) {
+void read_failure(Section& root, eng::FailureSpec& f, std::size_t tugs) {
   auto s = root.table("failure", false);
   if (!s) return;
   if (const auto type = s->optional_choice("type", {"none", "engine", "rudder", "rudder_hard_over", "human",
@@ -194,6 +194,11 @@ void read_failure(Section& root, eng::FailureSpec& f) {
     s->missing("at_distance_m", "a number >= 0, or at_time_s");
   }
   read_failure_parameters(*s, f.p);
+  // the tug that loses its line must be one of this scenario's
+  if (s->has("tug_index") && static_cast<std::size_t>(f.p.tug) >= tugs)
+    s->problem_at("tug_index", fmt::format("no such tug (got {}, expected {}: the scenario has {} [[tug]])", f.p.tug,
+                                           tugs == 0 ? std::string("no tug_index") : fmt::format("0 to {}", tugs - 1),
+                                           tugs));
   s->finish();
 }
 
@@ -239,7 +244,7 @@ std::vector<Problem> read_scenario(const std::filesystem::path& path, Scenario& 
     read_environment(root, m.vessel, out.run.env);
     read_approach(root, m.scenario);
     read_autopilot(root, m.autopilot);
-    read_failure(root, out.run.failure);
+    read_failure(root, out.run.failure, m.tugs.size());
   });
 }
 

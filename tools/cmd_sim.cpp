@@ -1,16 +1,20 @@
 // offrisk sim SCENARIO.toml [--json] [--trace F.csv]: one fast-time run (cli.md).
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "engine/approach.hpp"
 #include "reports/approach_report.hpp"
+#include "scenarios/campaign_file.hpp"
 #include "scenarios/scenario_file.hpp"
 #include "tools/commands.hpp"
+#include "tools/output_path.hpp"
 
 namespace offrisk::tools {
 namespace {
@@ -25,6 +29,13 @@ struct SimOptions {
 
 void run_sim(const SimOptions& o) {
   scenarios::Scenario sc = scenarios::load_scenario(o.scenario);
+  if (!o.trace.empty()) {  // before the run: never over an input, never after the work
+    std::vector<scenarios::InputFile> files;
+    scenarios::collect_scenario_inputs(o.scenario, files);
+    std::vector<std::string> inputs;
+    for (const scenarios::InputFile& f : files) inputs.push_back(f.path);
+    check_output_path("--trace", o.trace, inputs);
+  }
   // a failure on the command line replaces the file's (its parameters stay the file's)
   engine::FailureSpec& f = sc.run.failure;
   if (!o.failure.empty()) {
@@ -37,6 +48,13 @@ void run_sim(const SimOptions& o) {
     f.at_distance.reset();
     f.at_time.reset();
   }
+  // NaN passes CLI11's NonNegativeNumber (every comparison with it is false)
+  for (const auto& [flag, v] : {std::pair{"--at-distance-m", o.at_distance_m}, std::pair{"--at-time-s", o.at_time_s}})
+    if (v && !std::isfinite(*v))
+      throw UsageError(fmt::format("{}: not a finite number (got {}, expected a number >= 0)", flag, *v));
+  if ((o.at_distance_m || o.at_time_s) && f.type == engine::FailureType::kNone)
+    throw UsageError(fmt::format("{}: no failure to place (give --failure TYPE, or a type in the scenario's [failure])",
+                                 o.at_distance_m ? "--at-distance-m" : "--at-time-s"));
   if (o.at_distance_m) f.at_distance = o.at_distance_m;
   if (o.at_time_s) f.at_time = o.at_time_s;
   if (f.type != engine::FailureType::kNone && !f.at_distance && !f.at_time) {

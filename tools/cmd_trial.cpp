@@ -14,6 +14,7 @@
 #include "reports/trial_report.hpp"
 #include "scenarios/vessel_file.hpp"
 #include "tools/commands.hpp"
+#include "tools/output_path.hpp"
 
 namespace offrisk::tools {
 namespace {
@@ -35,6 +36,7 @@ struct TrialOptions {
 // the vessel, corrected for shallow water when a depth is given
 engine::Vessel vessel(const TrialOptions& o) {
   engine::Vessel v = scenarios::load_vessel(o.vessel);
+  if (!o.trace.empty()) check_output_path("--trace", o.trace, {o.vessel});  // before the trial runs
   if (o.depth_m) {
     if (v.family != engine::HullFamily::kMmg) {
       throw UsageError("--water-depth-m: the shallow-water correction (Kijima et al. 1990) is for MMG vessels only");
@@ -100,9 +102,9 @@ CLI::App* common(CLI::App* parent, const char* name, const char* help,
   cmd->add_option("--approach-speed-knots", o->speed_knots,
                   "Approach speed [knots] (default: the vessel's service speed)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--dt-s", o->dt_s, "Time step [s] (default 0.01 L/U)")->check(CLI::PositiveNumber);
-  cmd->add_option("--max-time-s", o->max_time_s, "Stop after this time [s] (default 100 L/U)")
-      ->check(CLI::PositiveNumber);
+  cmd->add_option("--dt-s", o->dt_s, "Time step [s] (default 0.01 L/U), in [0.001, 10]")->check(CLI::Range(1e-3, 10.0));
+  cmd->add_option("--max-time-s", o->max_time_s, "Stop after this time [s] (default 100 L/U), at most 86400")
+      ->check(CLI::PositiveNumber & CLI::Range(0.0, 86400.0));
   cmd->add_option("--water-depth-m", o->depth_m,
                   "Water depth [m] for the shallow-water correction (default: deep water)")
       ->check(CLI::PositiveNumber);

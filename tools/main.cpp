@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "db/database.hpp"
 #include "scenarios/error.hpp"
 #include "tools/commands.hpp"
 #include "tools/mpi.hpp"
@@ -46,6 +47,20 @@ int main(int argc, char** argv) {
   tools::register_refine(app);
   tools::register_limits(app);
   tools::register_compare(app);
+  // a first word that is no subcommand: CLI11 would say "A subcommand is required", or,
+  // followed by --help, print the main help with exit status 0
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      if (!quiet) std::fprintf(stderr, "offrisk: unknown command '%s' (expected one of: %s; see offrisk --help)\n", argv[1], names.c_str());
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);  // subcommand callbacks run inside parse()
   } catch (const CLI::Success& e) {
@@ -63,6 +78,11 @@ int main(int argc, char** argv) {
   } catch (const tools::CampaignIncomplete& e) {
     std::fprintf(stderr, "offrisk: %s\n", e.what());
     return 3;
+  } catch (const db::DamagedStore& e) {
+    // a store whose tables break offrisk's rules (edited by hand, say) is bad input
+    if (quiet) return 2;
+    std::fprintf(stderr, "offrisk: %s\n", e.what());
+    return 2;
   } catch (const tools::UsageError& e) {
     std::fprintf(stderr, "offrisk%s%s: %s\n", e.command().empty() ? "" : " ", e.command().c_str(), e.what());
     return 2;
