@@ -18,7 +18,8 @@
 // Operational abort: an approach that cannot be completed is called off, as offloading
 // procedures require (abort criteria on the position relative to the planned track and on
 // time): when the bow is more than abort_cross_track + d tan(abort_corridor) off the track
-// (a funnel narrowing to the connection point), or abort_after has
+// (a funnel narrowing to the connection point), or the bow has overshot the connection
+// point by more than connect_tolerance unconnected (with abort_cross_track set), or abort_after has
 // passed without a connection, the mooring master follows the emergency procedure of
 // failure.hpp (no failure needed) and the run ends `aborted_clear` once clear — or a near
 // miss or collision on the way out. Without it such a run would only time out and its

@@ -54,12 +54,16 @@ void abort_after_detection(const FailureSpec& fail, Run& run, Outcome& out) noex
 }
 
 // the approach is called off (operational abort): the bow outside the funnel about the
-// track, or no connection after abort_after
+// track, or past the connection point by more than the connection tolerance without being
+// connected (the funnel ends there: a master who has overshot backs off rather than
+// manoeuvre under the FPSO's stern), or no connection after abort_after
 void call_off(const ApproachScenario& sc, const Look& k, Run& run, Outcome& out) noexcept {
+  const bool off_track =
+      sc.abort_cross_track > 0.0 &&
+      (std::abs(k.across) > sc.abort_cross_track + std::max(k.d, 0.0) * std::tan(sc.abort_corridor) ||
+       k.d < -sc.connect_tolerance);
   if (run.phase == Phase::kApproach && !out.abort_time &&
-      ((sc.abort_cross_track > 0.0 &&
-        std::abs(k.across) > sc.abort_cross_track + std::max(k.d, 0.0) * std::tan(sc.abort_corridor)) ||
-       (sc.abort_after > 0.0 && run.s.time >= sc.abort_after))) {
+      (off_track || (sc.abort_after > 0.0 && run.s.time >= sc.abort_after))) {
     out.abort_time = run.s.time;
     run.phase = Phase::kEmergency;
     run.called_off = true;
