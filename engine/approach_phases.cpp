@@ -24,12 +24,14 @@ Eigen::Vector2d bow_of(const ApproachModel& m, const State& x) {
 // ---------------------------------------------------------------------------------------
 // the failure and the aborts
 
-// the failure, at its position or time
+// the failure, at its position or time: on an approach when the bow has come within
+// at_distance of the connection point, on a departure when it has backed away that far
 void failure_event(const ApproachModel& m, const FailureSpec& fail, const Look& k, Run& run,
                    Outcome& out) noexcept {
   const VesselState& s = run.s;
   if (!run.t_fail && fail.type != FailureType::kNone &&
       ((fail.at_distance && run.phase == Phase::kApproach && k.d <= *fail.at_distance) ||
+       (fail.at_distance && run.phase == Phase::kDeparture && k.d >= *fail.at_distance) ||
        (fail.at_time && s.time >= *fail.at_time))) {
     run.t_fail = s.time;
     out.failure_time = s.time;

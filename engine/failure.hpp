@@ -1,8 +1,9 @@
 // Failures and emergencies: what stops working during an approach, from when, and how
 // the environment can turn (physics.md §6; the seven of van Doorn & Buchner, MARIN).
 //
-// A failure is injected at a position (distance of the bow to the connection point,
-// d <= at_distance) or at a time (t >= at_time) and acts from then on:
+// A failure is injected at a position (distance of the bow to the connection point: on an
+// approach when d <= at_distance, on a departure when the bow has backed away to
+// d >= at_distance) or at a time (t >= at_time) and acts from then on:
 //   engine          the engine trips: the shaft runs down to 0 at the engine's rate limit
 //                   (advance_engine with n = 0) and never restarts
 //   rudder          the steering gear fails: the rudder stays at its angle of that moment
@@ -63,7 +64,7 @@ struct FailureParams {
 /// One failure of one run.
 struct FailureSpec {
   FailureType type = FailureType::kNone;
-  std::optional<double> at_distance;  ///< fails when the distance to go d <= this [m]
+  std::optional<double> at_distance;  ///< fails when d <= this on an approach, d >= this on a departure [m]
   std::optional<double> at_time;      ///< or when t >= this [s]
   FailureParams p;
 };

@@ -85,6 +85,10 @@ std::uint64_t case_key(const scenarios::Campaign& c, const engine::ApproachCase&
                            e.hs, e.tp, e.waves_from, e.current_n.x(), e.current_n.y()));
   h = fnv1a(h, fmt::format("failure={};", engine::failure_name(run.failure.type)));
   if (run.failure.type != engine::FailureType::kNone) {
+    // a departure's failure position is a distance while leaving (engine/failure.hpp); the
+    // engine of "offrisk-engine/3" ignored it, so these keys say so and never meet a result
+    // of that engine (an approach's keys are unchanged)
+    if (s.kind == engine::ScenarioKind::kDeparture && run.failure.at_distance) h = fnv1a(h, "departure_at=leaving;");
     h = fnv1a(h, fmt::format("at={:.17g};p={:.17g},{:.17g},{:.17g},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g};",
                              run.failure.at_distance.value_or(-1.0), p.detection_delay, p.clear_time, p.human_delay,
                              p.tug, p.squall_peak_speed, p.squall_from, p.squall_rise_time, p.squall_hold_time,

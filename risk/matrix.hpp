@@ -57,7 +57,10 @@ constexpr std::uint64_t kFnvOffset = 0xcbf29ce484222325ull;  ///< its offset bas
 /// The key of a case: FNV-1a 64 over the canonical text of the campaign's physical inputs
 /// (every input file's content, the simulation settings), the cell's environment, the
 /// failure, its position and parameters, and kEngineModelVersion. Doubles are written with
-/// 17 significant digits, so equal inputs give equal keys on every machine.
+/// 17 significant digits, so equal inputs give equal keys on every machine. A departure's
+/// failure at a distance (while leaving, engine/failure.hpp) also carries a marker: the
+/// engine before that rule ignored such a position, and its stored results must not be
+/// taken for these.
 std::uint64_t case_key(const scenarios::Campaign& c, const engine::ApproachCase& run);
 
 /// The key as 16 lowercase hex digits (the store's text form).

@@ -166,6 +166,27 @@ TEST_SUITE("engine/failure") {
     CHECK(r.out.status == RunStatus::kAbortedClear);  // the stern tug holds her off
   }
 
+  TEST_CASE("a departure fails when its bow has backed away to the failure's distance from the connection point") {
+    const auto sc = bundled_case("departure");
+    const Run r = run_with(sc, FailureType::kEngine, 150.0);
+    REQUIRE(r.out.failure_time);
+    CHECK(*r.out.failure_time > 0.0);
+    // the trace sample before the failure is short of 150 m, the one after it past it
+    const TraceSample* before = nullptr;
+    const TraceSample* after = nullptr;
+    for (const TraceSample& t : r.trace) {
+      if (t.time < *r.out.failure_time) before = &t;
+      if (t.time >= *r.out.failure_time && !after) after = &t;
+    }
+    REQUIRE(before);
+    REQUIRE(after);
+    CHECK(before->distance_to_go < 150.0);
+    CHECK(after->distance_to_go >= 150.0 - 1.0);  // within a step's travel at under 1 kn
+    // and a position it never backs away to is never reached
+    const Run never = run_with(sc, FailureType::kEngine, 1.0e6);
+    CHECK(!never.out.failure_time);
+  }
+
   TEST_CASE("after an engine failure without tugs a tanker faster at the failure never hits more slowly") {
     // the tanker carries its way onto the FPSO in the onshore weather: along the track the
     // speeds of two runs from the failure on never cross, so the order of the speeds at the
