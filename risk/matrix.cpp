@@ -17,6 +17,21 @@ std::uint64_t fnv1a(std::uint64_t h, std::string_view s) noexcept {
 
 Matrix expand_matrix(const scenarios::Campaign& c) {
   Matrix m;
+  // the joint form: cell i is the campaign's [[climate.cell]] i, sector indices i, i, i
+  for (std::size_t i = 0; i < c.cells.size(); ++i) {
+    const scenarios::JointCell& j = c.cells[i];
+    EnvironmentCell cell;
+    cell.wind = cell.waves = cell.current = static_cast<int>(i);
+    cell.probability = j.probability;
+    cell.env = c.base.run.env;
+    cell.env.wind_speed = j.wind_speed;
+    cell.env.wind_from = j.wind_from;
+    cell.env.hs = j.hs;
+    cell.env.tp = j.tp;
+    cell.env.waves_from = j.waves_from;
+    cell.env.current_n = {j.current_speed * std::cos(j.current_towards), j.current_speed * std::sin(j.current_towards)};
+    m.cells.push_back(cell);
+  }
   for (std::size_t w = 0; w < c.wind.size(); ++w) {
     for (std::size_t h = 0; h < c.waves.size(); ++h) {
       for (std::size_t k = 0; k < c.current.size(); ++k) {

@@ -20,7 +20,9 @@ namespace offrisk::risk {
 constexpr const char* kEngineModelVersion = "offrisk-engine/3";
 
 /// One environment cell: one sector of each component and the product of their
-/// probabilities (uncorrelated components, campaign.md §2).
+/// probabilities (uncorrelated components, campaign.md §2); or, for a campaign in the
+/// joint form ([[climate.cell]]), its i-th cell with the sector indices i, i, i, so that
+/// the store, resume, refinement and query see the same identity scheme.
 struct EnvironmentCell {
   int wind = 0, waves = 0, current = 0;  ///< sector indices
   double probability = 0.0;              ///< p_e [-]

@@ -17,7 +17,11 @@
 // sectors they meet, and the component wraps.
 // Magnitudes listed for the same direction are bins of one axis the same way (clipped at
 // 0); a single direction or a single magnitude is a point, never split. Positions of a
-// failure likewise, clipped to [0, the scenario's start distance].
+// failure likewise, clipped to [0, the scenario's start distance] (a departure: [0, its
+// depart distance]).
+// A campaign in the joint form ([[climate.cell]]) gives one probability per whole
+// environment and nothing about the climate between its cells, so each of its cells is a
+// point on every axis: its cells are never bisected, only its failure positions are.
 //
 // A round (propose):
 //   - Two leaf cells are neighbours along an axis when their intervals abut on it

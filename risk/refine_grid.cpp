@@ -89,9 +89,9 @@ EntrySpans component_spans(const std::vector<double>& direction_deg, const std::
   return out;
 }
 
-}  // namespace
-
-RefineTable initial_table(const scenarios::Campaign& c, const Matrix& m) {
+// round 1 of a campaign in the sector form: the boxes of the sectors (the file comment of
+// refine.hpp)
+void sector_cells(const scenarios::Campaign& c, const Matrix& m, RefineTable& t) {
   std::vector<double> wind_dir, wind_mag, wave_dir, wave_mag, cur_dir, cur_mag;
   for (const auto& w : c.wind) wind_dir.push_back(w.from / kDeg), wind_mag.push_back(w.speed);
   for (const auto& w : c.waves) wave_dir.push_back(w.from / kDeg), wave_mag.push_back(w.hs);
@@ -99,8 +99,6 @@ RefineTable initial_table(const scenarios::Campaign& c, const Matrix& m) {
   const EntrySpans wind = component_spans(wind_dir, wind_mag);
   const EntrySpans waves = component_spans(wave_dir, wave_mag);
   const EntrySpans current = component_spans(cur_dir, cur_mag);
-
-  RefineTable t;
   for (const EnvironmentCell& e : m.cells) {
     const auto w = static_cast<std::size_t>(e.wind), h = static_cast<std::size_t>(e.waves),
                k = static_cast<std::size_t>(e.current);
@@ -115,8 +113,43 @@ RefineTable initial_table(const scenarios::Campaign& c, const Matrix& m) {
     cell.probability = e.probability;
     t.cells.push_back(cell);
   }
+}
 
-  const double start = c.base.model.scenario.start_distance > 0.0 ? c.base.model.scenario.start_distance : kInf;
+// round 1 of a campaign in the joint form: every cell a point on all six axes (the file
+// gives one probability per whole environment and nothing about its neighbourhood, so a
+// cell has no box to bisect; refine.hpp: only the failure positions are refined)
+void joint_cells(const scenarios::Campaign& c, const Matrix& m, RefineTable& t) {
+  for (const EnvironmentCell& e : m.cells) {
+    const scenarios::JointCell& j = c.cells[static_cast<std::size_t>(e.wind)];
+    RefineCell cell;
+    cell.wind_sector = e.wind;
+    cell.wave_sector = e.waves;
+    cell.current_sector = e.current;
+    cell.value = {j.wind_from / kDeg, j.waves_from / kDeg, j.current_towards / kDeg, j.wind_speed, j.hs, j.current_speed};
+    for (int a = 0; a < kAxes; ++a)
+      cell.span[static_cast<std::size_t>(a)] = {cell.value[static_cast<std::size_t>(a)], cell.value[static_cast<std::size_t>(a)]};
+    cell.tp_s = j.tp;
+    cell.probability = e.probability;
+    t.cells.push_back(cell);
+  }
+}
+
+}  // namespace
+
+RefineTable initial_table(const scenarios::Campaign& c, const Matrix& m) {
+  RefineTable t;
+  if (!c.cells.empty()) {
+    joint_cells(c, m, t);
+  } else {
+    sector_cells(c, m, t);
+  }
+
+  // positions are clipped to the distances the run covers: an approach's start distance,
+  // a departure's depart distance (its failures happen at a distance from the connection
+  // point while leaving, engine/failure.hpp)
+  const engine::ApproachScenario& sc = c.base.model.scenario;
+  const double covered = sc.kind == engine::ScenarioKind::kDeparture ? sc.depart_distance : sc.start_distance;
+  const double start = covered > 0.0 ? covered : kInf;
   for (const scenarios::CampaignFailure& f : c.failures) {
     RefineFailure rf;
     rf.type = f.type;
@@ -150,10 +183,11 @@ RefineTable initial_table(const scenarios::Campaign& c, const Matrix& m) {
 engine::Environment cell_environment(const scenarios::Campaign& c, const Matrix& round_one, const RefineCell& cell) {
   if (cell.parent < 0) {
     // round 1: exactly the environment expand_matrix() made, found by the sector indices
-    // (its loops run wind, then waves, then current)
-    const std::size_t index = (static_cast<std::size_t>(cell.wind_sector) * c.waves.size() +
-                               static_cast<std::size_t>(cell.wave_sector)) * c.current.size() +
-                              static_cast<std::size_t>(cell.current_sector);
+    // (its loops run wind, then waves, then current; a joint cell i has sectors i, i, i)
+    const std::size_t index = !c.cells.empty() ? static_cast<std::size_t>(cell.wind_sector)
+                                               : (static_cast<std::size_t>(cell.wind_sector) * c.waves.size() +
+                                                  static_cast<std::size_t>(cell.wave_sector)) * c.current.size() +
+                                                     static_cast<std::size_t>(cell.current_sector);
     if (index >= round_one.cells.size() || round_one.cells[index].wind != cell.wind_sector ||
         round_one.cells[index].waves != cell.wave_sector || round_one.cells[index].current != cell.current_sector)
       throw std::logic_error(fmt::format("no round-1 cell with sectors {}, {}, {} in the campaign's matrix",

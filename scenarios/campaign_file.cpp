@@ -65,6 +65,44 @@ std::optional<Arrays> read_component(Section& climate, const char* table, const 
   return out;
 }
 
+// the joint form: [[climate.cell]] entries, each a whole environment; the sector tables
+// are then not allowed (either form, not both)
+void read_joint_cells(Section& climate, Campaign& c) {
+  for (const char* sector : {"wind", "waves", "current"})
+    climate.forbid(sector, "the climate is given as joint [[climate.cell]] entries; use either form, not both");
+  const auto cells = climate.tables("cell", true);
+  if (!cells) return;
+  std::vector<double> p;
+  bool complete = true;
+  for (Section cell : *cells) {
+    const auto wind_from = cell.number("wind_from_deg", kAngle);
+    const auto wind = cell.number("wind_speed_knots", kNonNegative);
+    const auto waves_from = cell.number("waves_from_deg", kAngle);
+    const auto hs = cell.number("hs_m", kNonNegative);
+    const auto tp = cell.number("tp_s", kPositive);
+    const auto towards = cell.number("current_towards_deg", kAngle);
+    const auto current = cell.number("current_speed_knots", kNonNegative);
+    const auto prob = cell.number("probability", kProbability);
+    cell.finish();
+    if (!(wind_from && wind && waves_from && hs && tp && towards && current && prob)) {
+      complete = false;
+      continue;
+    }
+    c.cells.push_back({*wind_from * eng::kDeg, *wind * eng::kKnot, *waves_from * eng::kDeg, *hs, *tp,
+                       *towards * eng::kDeg, *current * eng::kKnot, *prob});
+    p.push_back(*prob);
+  }
+  if (cells->empty()) {
+    climate.problem_at("cell", "no cells (got 0, expected at least one [[climate.cell]])");
+  } else if (complete) {
+    double sum = 0.0;
+    for (const double v : p) sum += v;
+    if (std::abs(sum - 1.0) > kSumTolerance)
+      climate.problem_at("cell", fmt::format("probabilities of the cells do not sum to 1 (got {:.12g}, expected 1 within {:g})",
+                                             sum, kSumTolerance));
+  }
+}
+
 }  // namespace
 
 // the files a scenario names, for the store's verbatim copy (campaign_file.hpp)
@@ -118,17 +156,21 @@ std::vector<Problem> read_campaign(const fs::path& path, Campaign& c) {
     }
 
     if (auto climate = root.table("climate", true)) {
-      if (const auto w = read_component(*climate, "wind", "from_deg", "speed_knots", nullptr)) {
-        for (std::size_t i = 0; i < w->direction.size(); ++i)
-          c.wind.push_back({w->direction[i] * eng::kDeg, w->a[i] * eng::kKnot, w->probability[i]});
-      }
-      if (const auto w = read_component(*climate, "waves", "from_deg", "hs_m", "tp_s")) {
-        for (std::size_t i = 0; i < w->direction.size(); ++i)
-          c.waves.push_back({w->direction[i] * eng::kDeg, w->a[i], w->b[i], w->probability[i]});
-      }
-      if (const auto w = read_component(*climate, "current", "towards_deg", "speed_knots", nullptr)) {
-        for (std::size_t i = 0; i < w->direction.size(); ++i)
-          c.current.push_back({w->direction[i] * eng::kDeg, w->a[i] * eng::kKnot, w->probability[i]});
+      if (climate->has("cell")) {
+        read_joint_cells(*climate, c);
+      } else {
+        if (const auto w = read_component(*climate, "wind", "from_deg", "speed_knots", nullptr)) {
+          for (std::size_t i = 0; i < w->direction.size(); ++i)
+            c.wind.push_back({w->direction[i] * eng::kDeg, w->a[i] * eng::kKnot, w->probability[i]});
+        }
+        if (const auto w = read_component(*climate, "waves", "from_deg", "hs_m", "tp_s")) {
+          for (std::size_t i = 0; i < w->direction.size(); ++i)
+            c.waves.push_back({w->direction[i] * eng::kDeg, w->a[i], w->b[i], w->probability[i]});
+        }
+        if (const auto w = read_component(*climate, "current", "towards_deg", "speed_knots", nullptr)) {
+          for (std::size_t i = 0; i < w->direction.size(); ++i)
+            c.current.push_back({w->direction[i] * eng::kDeg, w->a[i] * eng::kKnot, w->probability[i]});
+        }
       }
       climate->finish();
     }

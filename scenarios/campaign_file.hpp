@@ -4,10 +4,15 @@
 // (campaign.md §1-2). The format is specified key by key in scenarios/README.md
 // ("Campaign files"); the bundled default is scenarios/campaigns/default.toml.
 //
-// Climate components are uncorrelated (the source paper's assumption): an environment
-// cell is one wind sector x one wave sector x one current sector, with the product of
-// their probabilities. Every probability is checked: in [0, 1]; the sectors of each
-// component, and the positions of each failure, sum to 1 within 1e-9; the failures'
+// The climate comes in one of two forms (never both):
+//   - sectors ([climate.wind], [climate.waves], [climate.current]): uncorrelated components
+//     (the source paper's assumption); an environment cell is one wind sector x one wave
+//     sector x one current sector, with the product of their probabilities;
+//   - joint cells ([[climate.cell]]): each entry one whole environment (wind, waves and
+//     current together) with its own probability, e.g. the critical directions of a
+//     weather window at their limits (`offrisk limits --write-campaign`).
+// Every probability is checked: in [0, 1]; the sectors of each component (or the joint
+// cells), and the positions of each failure, sum to 1 within 1e-9; the failures'
 // probabilities per approach sum to at most 1.
 #pragma once
 #include <cstdint>
@@ -38,6 +43,18 @@ struct CurrentSector {
   double probability = 0.0;
 };
 
+/// One joint environment cell ([[climate.cell]]): wind, waves and current together.
+struct JointCell {
+  double wind_from = 0.0;        ///< [rad]
+  double wind_speed = 0.0;       ///< [m/s]
+  double waves_from = 0.0;       ///< [rad]
+  double hs = 0.0;               ///< [m]
+  double tp = 0.0;               ///< [s]
+  double current_towards = 0.0;  ///< [rad]
+  double current_speed = 0.0;    ///< [m/s]
+  double probability = 0.0;      ///< p_e [-]
+};
+
 /// One failure type of the campaign.
 struct CampaignFailure {
   engine::FailureType type = engine::FailureType::kNone;
@@ -58,6 +75,9 @@ struct Campaign {
   std::vector<WindSector> wind;
   std::vector<WaveSector> waves;
   std::vector<CurrentSector> current;
+  /// The joint form: when not empty, wind, waves and current are empty and each entry is
+  /// one environment cell (risk/matrix.hpp gives cell i the sector indices i, i, i).
+  std::vector<JointCell> cells;
   std::vector<CampaignFailure> failures;
   engine::FailureParams failure_params;
   double approaches_per_year = 0.0;

@@ -40,6 +40,7 @@ offrisk_test(offrisk_scenarios_tests
   scenarios_vessel_file_test.cpp)
 
 offrisk_test(offrisk_risk_tests
+  risk_joint_cells_test.cpp
   risk_matrix_test.cpp
   risk_query_test.cpp
   risk_refine_test.cpp

@@ -49,10 +49,14 @@ void run_matrix(const MatrixOptions& o) {
     std::printf("%s\n", j.str().c_str());
     return;
   }
-  std::printf("%s", fmt::format("campaign {}: {} environments ({} wind x {} wave x {} current sectors)\n"
+  const std::string cells = c.cells.empty()
+                                ? fmt::format("{} wind x {} wave x {} current sectors", c.wind.size(), c.waves.size(),
+                                              c.current.size())
+                                : fmt::format("{} joint cells", c.cells.size());
+  std::printf("%s", fmt::format("campaign {}: {} environments ({})\n"
                                 "  {} failure runs ({} failures x {} positions per environment) + {} reference runs = {} runs\n"
                                 "  estimated wall time {:.0f} s on {} threads ({:.1f} ms per run, timed on 2 runs)\n",
-                                c.name, m.cells.size(), c.wind.size(), c.waves.size(), c.current.size(), m.failure_runs,
+                                c.name, m.cells.size(), cells, m.failure_runs,
                                 m.failure_types, m.positions, m.reference_runs, m.cases.size(), estimated, threads,
                                 1e3 * per_run_s).c_str());
 }
