@@ -107,4 +107,21 @@ TEST_SUITE("risk/joint cells") {
     CHECK(r.cells[2].env.wind_from == m.cells[2].env.wind_from);
     CHECK(r.cases[0].key == m.cases[0].key);
   }
+
+  TEST_CASE("the departure campaign has six joint cells, seven failures at two positions while leaving") {
+    const auto c = scenarios::load_campaign(source_path("scenarios/campaigns/departure.toml"));
+    CHECK(c.base.model.scenario.kind == engine::ScenarioKind::kDeparture);
+    const risk::Matrix m = risk::expand_matrix(c);
+    CHECK(m.cells.size() == 6);
+    CHECK(m.cases.size() == 90);
+    CHECK(m.failure_types == 7);
+    // its positions stand for distances within the 500 m it backs away
+    const risk::RefineTable t = risk::initial_table(c, m);
+    for (const risk::RefineFailure& f : t.failures) {
+      REQUIRE(f.positions.size() == 2);
+      CHECK(f.positions[0].span_m.lower == 0.0);
+      CHECK(f.positions[1].span_m.upper == 350.0);
+      CHECK(f.positions[1].span_m.upper <= c.base.model.scenario.depart_distance);
+    }
+  }
 }
