@@ -37,6 +37,24 @@ std::vector<StoredInputSummary> summarize_inputs(const std::vector<InputFile>& i
   return out;
 }
 
+namespace {
+const InputFile* the_scenario(const std::vector<InputFile>& inputs) {
+  const InputFile* scenario = nullptr;
+  for (const InputFile& f : inputs) {
+    if (kind_of(f) != InputKind::kScenario) continue;
+    if (scenario) return nullptr;  // two scenarios: which one is meant cannot be told
+    scenario = &f;
+  }
+  return scenario;
+}
+}  // namespace
+
+std::string scenario_kind(const std::vector<InputFile>& inputs) {
+  const InputFile* scenario = the_scenario(inputs);
+  const auto root = scenario ? parse_quietly(*scenario) : std::nullopt;
+  return root ? (*root)["approach"]["kind"].value_or(std::string()) : std::string();
+}
+
 const InputFile* scenario_reference(const std::vector<InputFile>& inputs, std::string_view key) {
   const InputFile* scenario = nullptr;
   for (const InputFile& f : inputs) {

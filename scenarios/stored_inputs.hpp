@@ -32,4 +32,8 @@ std::vector<StoredInputSummary> summarize_inputs(const std::vector<InputFile>& i
 /// or the file it names is not among inputs.
 const InputFile* scenario_reference(const std::vector<InputFile>& inputs, std::string_view key);
 
+/// The `[approach] kind` ("approach" or "departure") of the one scenario file among inputs;
+/// empty when there is no single scenario file or it gives no kind.
+std::string scenario_kind(const std::vector<InputFile>& inputs);
+
 }  // namespace offrisk::scenarios

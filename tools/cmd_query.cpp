@@ -1,5 +1,9 @@
 // offrisk query STORE [--set PATH=P]... [--sweep PATH=FROM:TO:N] [--renormalise]
 //                     [--near-miss-counts yes|no] [--json]
+// offrisk query APPROACH.db DEPARTURE.db [--near-miss-counts yes|no] [--json]
+//   P per offloading (risk/offloading.hpp): which store is which is told from the kind of
+//   the scenario each store keeps (in either order); both of one kind is exit 2, and so
+//   are --set, --sweep and --campaign-id (a what-if names one campaign's probabilities).
 // The risk numbers from the store alone (cli.md, campaign.md §5): the store is opened
 // read-only (a missing file is not created; a campaign may still be running into it), its
 // probability tables and outcomes are read into a risk::RiskTable, the what-if overrides
@@ -14,9 +18,13 @@
 
 #include <fmt/format.h>
 
+#include "db/store.hpp"
+#include "reports/offloading_report.hpp"
 #include "reports/risk_report.hpp"
+#include "risk/offloading.hpp"
 #include "risk/query.hpp"
 #include "risk/what_if.hpp"
+#include "scenarios/stored_inputs.hpp"
 #include "tools/commands.hpp"
 #include "tools/store_query.hpp"
 
@@ -24,7 +32,7 @@ namespace offrisk::tools {
 namespace {
 
 struct QueryCommandOptions {
-  std::string store;
+  std::vector<std::string> stores;
   std::vector<std::string> sets;
   std::string sweep;
   bool renormalise = false;
@@ -46,7 +54,47 @@ struct Stopwatch {
   }
 };
 
+// the kind of the scenario a store's campaign runs ("approach", "departure"; "" unknown)
+std::string stored_kind(StoreQuery& s) {
+  const auto campaign = db::read_campaign(*s.store);
+  if (!campaign) return "";
+  std::vector<scenarios::InputFile> inputs;
+  for (const db::InputFileRow& f : db::read_input_files(*s.store, campaign->campaign_id)) inputs.push_back({f.path, f.content});
+  return scenarios::scenario_kind(inputs);
+}
+
+// two stores: one approach, one departure campaign -> P per offloading
+void run_offloading_query(const QueryCommandOptions& o) {
+  if (!o.sets.empty() || !o.sweep.empty() || o.campaign_id)
+    throw UsageError("--set, --sweep and --campaign-id take one store (got two: an approach and a departure store)");
+  std::vector<StoreQuery> s;
+  std::vector<std::string> kinds;
+  for (const std::string& path : o.stores) {
+    s.push_back(read_store_query(path));
+    kinds.push_back(stored_kind(s.back()));
+    if (kinds.back() != "approach" && kinds.back() != "departure")
+      throw UsageError(fmt::format("{}: cannot tell whether the store's campaign is an approach or a departure (its "
+                                   "scenario's [approach] kind is not stored)", path));
+  }
+  if (kinds[0] == kinds[1])
+    throw UsageError(fmt::format("{} and {}: both stores hold {} campaigns (expected one approach and one departure)",
+                                 o.stores[0], o.stores[1], kinds[0]));
+  const std::size_t a = kinds[0] == "approach" ? 0 : 1, d = 1 - a;
+  const risk::QueryOptions q{o.near_miss_counts == "yes"};
+  const risk::RiskResult ra = risk::evaluate(s[a].table, q), rd = risk::evaluate(s[d].table, q);
+  const risk::OffloadingRisk r = risk::combine_offloading(ra, rd);
+  reports::OffloadingSources src;
+  src.approach_store = o.stores[a];
+  src.departure_store = o.stores[d];
+  src.approach_campaign = db::read_campaign(*s[a].store)->row.name;
+  src.departure_campaign = db::read_campaign(*s[d].store)->row.name;
+  src.departures_per_year = rd.approaches_per_year;
+  const std::string out = o.json ? reports::offloading_json(r, src) + "\n" : reports::offloading_text(r, src);
+  std::fputs(out.c_str(), stdout);
+}
+
 void run_query(const QueryCommandOptions& o) {
+  if (o.stores.size() == 2) return run_offloading_query(o);
   // the flags first: a typo must not wait for a large store to be read
   const std::vector<risk::Override> overrides = parse_sets(o.sets);
   std::optional<risk::Sweep> sweep;
@@ -57,7 +105,7 @@ void run_query(const QueryCommandOptions& o) {
   }
 
   const Stopwatch read;
-  StoreQuery s = read_store_query(o.store, o.campaign_id);
+  StoreQuery s = read_store_query(o.stores.front(), o.campaign_id);
   const std::string read_time = read.text();
 
   const risk::QueryOptions q{o.near_miss_counts == "yes"};
@@ -91,7 +139,10 @@ void register_query(CLI::App& app) {
   auto o = std::make_shared<QueryCommandOptions>();
   CLI::App* cmd = app.add_subcommand("query", "Risk numbers from a store alone: P, contributions, sensitivities, "
                                               "histograms; what-if with --set and --sweep");
-  cmd->add_option("store", o->store, "The store (SQLite, opened read-only)")->required();
+  cmd->add_option("store", o->stores,
+                  "The store (SQLite, opened read-only); or an approach and a departure store: P per offloading")
+      ->required()
+      ->expected(1, 2);
   cmd->add_option("--set", o->sets,
                   "Assume another probability: failure.TYPE=P, failure.TYPE.position[K]=P, climate.wind[K]=P, "
                   "climate.waves[K]=P, climate.current[K]=P (repeatable)");

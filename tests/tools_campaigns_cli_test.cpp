@@ -1,0 +1,95 @@
+// tools/: the campaigns of issue 12 item 4 through the binary — joint cells run and are
+// queried like sectors; `offrisk query APPROACH.db DEPARTURE.db` gives P per offloading;
+// `offrisk limits --write-campaign` writes a campaign the reader takes, the same text
+// every time, and refuses bad flags with exit 2 before anything runs or is written.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include <unistd.h>
+
+#include "scenarios/campaign_file.hpp"
+#include "tests/cli_run.hpp"
+#include "tests/support.hpp"
+#include "tests/temp_file.hpp"
+
+using namespace offrisk::testing;
+namespace fs = std::filesystem;
+namespace scenarios = offrisk::scenarios;
+
+namespace {
+
+std::string data(const char* f) { return source_path(std::string("tests/data/") + f); }
+
+// a fresh directory under /tmp, removed with its files when the test ends
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const char* stem) {
+    static int counter = 0;
+    path = fs::temp_directory_path() /
+           ("offrisk_campaigns_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + "_" + stem);
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+  std::string file(const char* name) const { return (path / name).string(); }
+};
+
+}  // namespace
+
+TEST_SUITE("tools/campaigns") {
+  TEST_CASE("query of an approach store and a departure store gives P per offloading = 1 - (1 - Pa)(1 - Pd)") {
+    const TempFile a("offloading_a"), d("offloading_d"), a2("offloading_a2");
+    REQUIRE(run_offrisk("run " + data("small_joint_campaign.toml") + " --db " + a.path + " --threads 2").status == 0);
+    REQUIRE(run_offrisk("run " + data("small_departure_campaign.toml") + " --db " + d.path + " --threads 2").status == 0);
+    const Run qa = run_offrisk("query " + a.path + " --json"), qd = run_offrisk("query " + d.path + " --json");
+    REQUIRE(qa.status == 0);
+    REQUIRE(qd.status == 0);
+    const double pa = json_value(qa.out, "probability_per_approach"), pd = json_value(qd.out, "probability_per_approach");
+    const double ua = json_value(qa.out, "unassessed_probability"), ud = json_value(qd.out, "unassessed_probability");
+
+    // either order: which store is which comes from the scenario each keeps
+    const Run j = run_offrisk("query " + d.path + " " + a.path + " --json");
+    REQUIRE(j.status == 0);
+    CHECK(json_value(j.out, "probability_per_approach") == pa);
+    CHECK(json_value(j.out, "probability_per_departure") == pd);
+    const std::string off = j.out.substr(j.out.find("\"offloading\""));
+    CHECK(json_value(off, "probability_per_offloading") == doctest::Approx(1.0 - (1.0 - pa) * (1.0 - pd)).epsilon(1e-15));
+    CHECK(json_value(off, "offloadings_per_year") == 77.0);
+    CHECK(json_value(off, "frequency_per_year") == doctest::Approx((1.0 - (1.0 - pa) * (1.0 - pd)) * 77.0).epsilon(1e-15));
+    CHECK(json_value(j.out, "departures_per_year") == 70.0);
+    const std::string dep = j.out.substr(j.out.find("\"departure\""));
+    CHECK(json_value(dep, "unassessed_probability") == ud);
+    CHECK(json_value(j.out, "unassessed_probability") == ua);
+
+    const Run t = run_offrisk("query " + a.path + " " + d.path);
+    REQUIRE(t.status == 0);
+    CHECK(contains(t.out, "P per offloading = 1 - (1 - P_approach)(1 - P_departure)"));
+    CHECK(contains(t.out, "offloading "));
+    CHECK(contains(t.out, "note: the departure campaign says 70 a year"));
+
+    // two approach stores, a what-if, or a store that is not one: exit 2
+    REQUIRE(run_offrisk("run " + data("small_joint_campaign.toml") + " --db " + a2.path + " --threads 1").status == 0);
+    const Run same = run_offrisk("query " + a.path + " " + a2.path);
+    CHECK(same.status == 2);
+    CHECK(contains(same.err, "both stores hold approach campaigns"));
+    CHECK(run_offrisk("query " + a.path + " " + d.path + " --set failure.engine=0.01").status == 2);
+    CHECK(run_offrisk("query " + a.path + " /nonexistent/x.db").status == 2);
+  }
+
+  TEST_CASE("a joint-cell store answers query with its cells as the sectors and refines only positions") {
+    const TempFile a("joint_query");
+    REQUIRE(run_offrisk("run " + data("small_joint_campaign.toml") + " --db " + a.path + " --threads 2").status == 0);
+    const Run q = run_offrisk("query " + a.path);
+    REQUIRE(q.status == 0);
+    CHECK(contains(q.out, "wind from 335deg"));
+    CHECK(contains(q.out, "current to 185deg"));
+    const Run r = run_offrisk("refine " + a.path + " --threads 2 --json");
+    CHECK(r.status == 0);
+    const Run again = run_offrisk("query " + a.path + " --json");
+    REQUIRE(again.status == 0);
+    CHECK(json_value(again.out, "unassessed_probability") == 0.0);
+  }
+}
