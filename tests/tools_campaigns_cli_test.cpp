@@ -92,4 +92,84 @@ TEST_SUITE("tools/campaigns") {
     REQUIRE(again.status == 0);
     CHECK(json_value(again.out, "unassessed_probability") == 0.0);
   }
+
+  TEST_CASE("limits --write-campaign writes the critical directions at their limits as a campaign the reader takes") {
+    const TempDir dir("write");
+    const std::string out = dir.file("threshold.toml");
+    const std::string args = "limits " + data("limits_write.toml") + " --write-campaign " + out + " --template " +
+                             data("small_campaign.toml");
+    const Run r = run_offrisk(args + " --threads 2");
+    REQUIRE(r.status == 0);
+    const std::string text = slurp(out);
+    CHECK(contains(text, "limits study: \"limits_write\""));
+    CHECK(contains(text, "tug configuration: \"stern 75 t\""));
+    CHECK(contains(text, "uniform over the written cells"));
+    CHECK(!contains(text, "2026-"));  // no date: the same inputs give the same file
+    const scenarios::Campaign c = scenarios::load_campaign(out);
+    CHECK(c.name == "small");
+    // of 0, 150 and 210 deg, 150 and 210 (from abaft the beam) set the tanker onto the FPSO:
+    // each is a cell, or skipped with its limit 0; 0 deg is neither
+    for (const char* d : {"150", "210"}) {
+      CAPTURE(d);
+      CHECK((contains(text, std::string("# direction ") + d + " deg") ||
+             contains(text, std::string("skipped: direction ") + d + " deg")));
+    }
+    CHECK(!contains(text, "direction 0 deg"));
+    REQUIRE(!c.cells.empty());
+    REQUIRE(c.cells.size() <= 2);
+    double sum = 0.0;
+    for (const scenarios::JointCell& cell : c.cells) {
+      sum += cell.probability;
+      CHECK(cell.probability == doctest::Approx(1.0 / static_cast<double>(c.cells.size())));
+      // the FPSO's heading 200 deg + 150 or 210, wrapped
+      const double from_deg = cell.wind_from * 180.0 / M_PI;
+      CHECK((from_deg == doctest::Approx(350.0) || from_deg == doctest::Approx(50.0)));
+      CHECK(cell.wind_speed > 0.0);
+      CHECK(cell.hs == doctest::Approx(0.1 * cell.wind_speed / (0.514444 * 1.0)).epsilon(1e-3));  // 2 kn : 0.2 m
+    }
+    CHECK(sum == doctest::Approx(1.0).epsilon(1e-12));
+    CHECK(c.failures.size() == 3);
+    CHECK(c.approaches_per_year == 77.0);
+    CHECK(c.base.model.scenario.start_distance == 700.0);  // small_case.toml, found from the written file's folder
+    // the same again on one thread: the same bytes
+    const std::string again = dir.file("again.toml");
+    const std::string args1 = "limits " + data("limits_write.toml") + " --write-campaign " + again + " --template " +
+                              data("small_campaign.toml") + " --threads 1";
+    REQUIRE(run_offrisk(args1).status == 0);
+    std::string a = slurp(again), b = text;
+    a.replace(a.find(again), again.size(), out);  // the header names the file written
+    CHECK(a == b);
+    // half the limit
+    const std::string half = dir.file("half.toml");
+    REQUIRE(run_offrisk("limits " + data("limits_write.toml") + " --write-campaign " + half + " --template " +
+                        data("small_campaign.toml") + " --fraction 0.5")
+                .status == 0);
+    CHECK(scenarios::load_campaign(half).cells[0].wind_speed == doctest::Approx(0.5 * c.cells[0].wind_speed));
+  }
+
+  TEST_CASE("limits --write-campaign refuses bad flags with exit 2 and writes nothing") {
+    const TempDir dir("bad");
+    const std::string out = dir.file("x.toml");
+    const std::string base = "limits " + data("limits_write.toml") + " --write-campaign " + out;
+    const std::string tmpl = " --template " + data("small_campaign.toml");
+    struct Bad {
+      std::string args, says;
+    };
+    for (const Bad& b : {Bad{base, "needs --template"},
+                         Bad{base + tmpl + " --configuration nope", "no such tug configuration (got \"nope\""},
+                         Bad{base + tmpl + " --operation departure", "--operation departure: the study has no [departure]"},
+                         Bad{base + tmpl + " --fraction 0", "--fraction: out of range (got 0, expected > 0)"},
+                         Bad{base + " --template " + data("small_departure_campaign.toml"), "its scenario is of the other kind"},
+                         Bad{base + " --template " + data("bad_campaign_cells_sum.toml"), "do not sum to 1"},
+                         Bad{"limits " + data("limits_write.toml") + " --template " + data("small_campaign.toml"),
+                             "need --write-campaign"},
+                         Bad{"limits " + data("limits_write.toml") + " --write-campaign /nonexistent/dir/x.toml" + tmpl,
+                             "no such directory"}}) {
+      CAPTURE(b.args);
+      const Run r = run_offrisk(b.args);
+      CHECK(r.status == 2);
+      CHECK(contains(r.err, b.says));
+      CHECK(!fs::exists(out));
+    }
+  }
 }
