@@ -16,7 +16,7 @@ std::string offloading_text(const risk::OffloadingRisk& r, const OffloadingSourc
   out += fmt::format("{:<11} {:<13.6e} {:<13.6e} {:<13.6e} {} ({})\n", "departure", r.departure_probability,
                      r.departure_probability * s.departures_per_year, r.departure_unassessed, s.departure_store,
                      s.departure_campaign);
-  out += fmt::format("{:<11} {:<13.6e} {:<13.6e} {:<13.6e}\n", "offloading", r.probability_per_offloading,
+  out += fmt::format("{:<11} {:<13.6e} {:<13.6e} {:.6e}\n", "offloading", r.probability_per_offloading,
                      r.frequency_per_year, r.unassessed_probability);
   out += fmt::format("offloadings per year: {:g} (the approach campaign's approaches_per_year)\n", r.offloadings_per_year);
   if (s.departures_per_year != r.offloadings_per_year)

@@ -17,7 +17,7 @@ struct OffloadingRisk {
   double departure_probability = 0.0;      ///< P per departure [-]
   double approach_unassessed = 0.0;        ///< [-]
   double departure_unassessed = 0.0;       ///< [-]
-  double probability_per_offloading = 0.0; ///< 1 − (1 − P_a)(1 − P_d) [-]
+  double probability_per_offloading = 0.0; ///< 1 − (1 − P_a)(1 − P_d), computed as P_a + P_d − P_a P_d [-]
   double unassessed_probability = 0.0;     ///< what P_offloading could still grow by [-]
   double offloadings_per_year = 0.0;       ///< the approach campaign's approaches_per_year [1/year]
   double frequency_per_year = 0.0;         ///< P_offloading × offloadings_per_year [1/year]

@@ -56,9 +56,10 @@ TEST_SUITE("tools/campaigns") {
     CHECK(json_value(j.out, "probability_per_approach") == pa);
     CHECK(json_value(j.out, "probability_per_departure") == pd);
     const std::string off = j.out.substr(j.out.find("\"offloading\""));
-    CHECK(json_value(off, "probability_per_offloading") == doctest::Approx(1.0 - (1.0 - pa) * (1.0 - pd)).epsilon(1e-15));
+    const double p_off = pa + pd - pa * pd;  // = 1 - (1 - Pa)(1 - Pd), as the query computes it
+    CHECK(json_value(off, "probability_per_offloading") == p_off);
     CHECK(json_value(off, "offloadings_per_year") == 77.0);
-    CHECK(json_value(off, "frequency_per_year") == doctest::Approx((1.0 - (1.0 - pa) * (1.0 - pd)) * 77.0).epsilon(1e-15));
+    CHECK(json_value(off, "frequency_per_year") == p_off * 77.0);
     CHECK(json_value(j.out, "departures_per_year") == 70.0);
     const std::string dep = j.out.substr(j.out.find("\"departure\""));
     CHECK(json_value(dep, "unassessed_probability") == ud);
