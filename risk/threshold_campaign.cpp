@@ -1,7 +1,9 @@
 // A campaign at the threshold of the weather window; see threshold_campaign.hpp.
 #include "risk/threshold_campaign.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -48,6 +50,21 @@ struct Written {
   LimitComponents c;
   bool at_cap;
 };
+
+// the template's probability for a cell whose wind comes from from_deg: a joint cell of
+// the template with that wind_from_deg, or a wind sector with that from_deg (within
+// 1e-6 deg, modulo 360); nullopt when it has none
+std::optional<double> template_probability(const scenarios::Campaign& templ, double from_deg) {
+  const auto same = [&](double rad) {
+    const double d = std::fmod(std::abs(rad / kDeg - from_deg), 360.0);
+    return std::min(d, 360.0 - d) < 1e-6;
+  };
+  for (const scenarios::JointCell& c : templ.cells)
+    if (same(c.wind_from)) return c.probability;
+  for (const scenarios::WindSector& w : templ.wind)
+    if (same(w.from)) return w.probability;
+  return std::nullopt;
+}
 
 }  // namespace
 
@@ -104,6 +121,22 @@ std::string threshold_campaign_text(const scenarios::LimitStudy& study, const st
     throw std::invalid_argument(fmt::format("no critical direction of {} / \"{}\" has a limit above 0: nothing to write",
                                             op_name, config));
 
+  // the probabilities: the template's for these directions when it gives every one (scaled
+  // to sum to 1 over the cells written), else uniform; the last cell takes what is left
+  std::vector<double> probabilities(cells.size(), 1.0 / static_cast<double>(cells.size()));
+  bool from_template = true;
+  double given = 0.0;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const std::optional<double> p = template_probability(templ, cells[i].d.wind_from_deg);
+    from_template = from_template && p && *p > 0.0;
+    if (from_template) probabilities[i] = *p, given += *p;
+  }
+  if (!from_template) probabilities.assign(cells.size(), 1.0 / static_cast<double>(cells.size()));
+  else for (double& p : probabilities) p /= given;
+  double rest = 1.0;
+  for (std::size_t i = 0; i + 1 < cells.size(); ++i) rest -= probabilities[i];
+  probabilities.back() = rest;
+
   const engine::ApproachScenario& sc = templ.base.model.scenario;
   std::string t;
   t += "# A campaign at the threshold of the weather window, written by\n";
@@ -119,8 +152,12 @@ std::string threshold_campaign_text(const scenarios::LimitStudy& study, const st
        "#   tanker's beam relative to the track (cos(direction + offset) < 0; 180 = from astern, onto the\n"
        "#   facility; risk/threshold_campaign.hpp), each at fraction x its limit magnitude, the components\n"
        "#   in the study's [magnitude] ratio and directions\n";
-  t += "#   probabilities: uniform over the written cells (assumption: a limits study carries no metocean\n"
-       "#   data per direction; put field probabilities here when a real campaign is set up)\n";
+  if (from_template)
+    t += "#   probabilities: the template's for the same wind directions (its [[climate.cell]] or\n"
+         "#   [climate.wind] entries), scaled to sum to 1 over the written cells\n";
+  else
+    t += "#   probabilities: uniform over the written cells (assumption: a limits study carries no metocean\n"
+         "#   data per direction and the template gives none for every one of these wind directions)\n";
   t += fmt::format("#   scenario, approaches_per_year, seed, [simulation], [[failure]] and [failure_parameters]: from\n"
                    "#   the template campaign \"{}\" ({}), where their sources are stated\n", templ.name, spec.template_path);
   for (const std::string& n : notes) t += n + "\n";
@@ -133,12 +170,9 @@ std::string threshold_campaign_text(const scenarios::LimitStudy& study, const st
   t += fmt::format("seed = {}\n\n", templ.seed);
   t += fmt::format("[simulation]\ntime_step_s = {}\nmax_duration_s = {}\n", num(sc.dt), num(sc.max_duration));
 
-  const double p = 1.0 / static_cast<double>(cells.size());
-  double rest = 1.0;
   for (std::size_t i = 0; i < cells.size(); ++i) {
     const Written& w = cells[i];
-    const double pi = i + 1 < cells.size() ? p : rest;  // the last takes what is left: the sum is 1
-    rest -= p;
+    const double pi = probabilities[i];
     t += fmt::format("\n[[climate.cell]]  # direction {} deg relative to the track, magnitude {}{}\n", num(w.direction_deg),
                      num(w.magnitude), w.at_cap ? " (at least the limit: passed at the study's max)" : "");
     t += fmt::format("wind_from_deg = {}\nwind_speed_knots = {}\n", num(w.d.wind_from_deg), num(w.c.wind_speed_mps / kKnot));

@@ -15,8 +15,11 @@
 // offset) is not critical. A direction whose limit is 0 (it fails even in calm) is
 // skipped and named in the header; one that passed at the study's max_magnitude is
 // written at that magnitude (its limit is at least that) and named too.
-// Probabilities: uniform over the written cells (the written file says so; no metocean
-// data per direction is bundled with a limits study). Everything else — scenario,
+// Probabilities: when the template's climate gives a probability for every written cell's
+// wind direction (a [[climate.cell]] with that wind_from_deg, or a [climate.wind] sector
+// with that from_deg, within 1e-6 deg), those, scaled to sum to 1 over the written cells;
+// otherwise uniform (a limits study has no metocean data per direction). The written
+// file says which. Everything else — scenario,
 // approaches_per_year, seed, [simulation], [[failure]], [failure_parameters] — is the
 // template campaign's, the scenario path made relative to the written file's folder.
 // The text is a pure function of its inputs: no date, no absolute path unless one was

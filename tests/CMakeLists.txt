@@ -74,6 +74,7 @@ endif()
 # the bundled study, the limits file's errors and the store, through the binary
 offrisk_test(offrisk_limits_tests
   risk_limits_test.cpp
+  risk_threshold_campaign_test.cpp
   tools_limits_cli_test.cpp)
 target_link_libraries(offrisk_limits_tests PRIVATE offrisk::risk offrisk::db TBB::tbb)
 add_dependencies(offrisk_limits_tests offrisk)

@@ -148,6 +148,24 @@ TEST_SUITE("tools/campaigns") {
     CHECK(scenarios::load_campaign(half).cells[0].wind_speed == doctest::Approx(0.5 * c.cells[0].wind_speed));
   }
 
+  TEST_CASE("limits --write-campaign with --db stores the jobs it ran and writes the same cells from the store") {
+    const TempDir dir("db");
+    const TempFile store("write_campaign_store");
+    const std::string first = dir.file("first.toml"), second = dir.file("second.toml");
+    const std::string base = "limits " + data("limits_write.toml") + " --template " + data("small_campaign.toml") +
+                             " --db " + store.path + " --write-campaign ";
+    const Run a = run_offrisk(base + first);
+    REQUIRE(a.status == 0);
+    CHECK(contains(a.err, "2/2 jobs (0 done before)"));  // the critical directions of one configuration only
+    const Run b = run_offrisk(base + second);
+    REQUIRE(b.status == 0);
+    CHECK(contains(b.out, "(0 this time, 0 runs"));  // read from the store
+    std::string one = slurp(first), two = slurp(second);
+    CHECK(contains(one, "results from the store " + store.path));
+    one.replace(one.find(first), first.size(), second);
+    CHECK(one == two);
+  }
+
   TEST_CASE("limits --write-campaign refuses bad flags with exit 2 and writes nothing") {
     const TempDir dir("bad");
     const std::string out = dir.file("x.toml");
