@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <string>
 
+#include <sqlite3.h>
 #include <unistd.h>
 
 #include "scenarios/campaign_file.hpp"
@@ -37,9 +38,36 @@ struct TempDir {
   std::string file(const char* name) const { return (path / name).string(); }
 };
 
+// one integer from a query on a store (read-only)
+long long scalar(const std::string& path, const char* sql) {
+  sqlite3* db = nullptr;
+  REQUIRE(sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK);
+  sqlite3_stmt* st = nullptr;
+  REQUIRE(sqlite3_prepare_v2(db, sql, -1, &st, nullptr) == SQLITE_OK);
+  REQUIRE(sqlite3_step(st) == SQLITE_ROW);
+  const long long v = sqlite3_column_int64(st, 0);
+  sqlite3_finalize(st);
+  sqlite3_close(db);
+  return v;
+}
+
 }  // namespace
 
 TEST_SUITE("tools/campaigns") {
+  TEST_CASE("the bundled departure campaign runs its 90 Cases and in nine of ten failure runs the failure happens") {
+    const TempFile d("departure_campaign");
+    const Run r = run_offrisk("run " + source_path("scenarios/campaigns/departure.toml") + " --db " + d.path + " --threads 2");
+    REQUIRE(r.status == 0);
+    CHECK(scalar(d.path, "SELECT count(*) FROM outcome") == 90);
+    const long long failure_runs =
+        scalar(d.path, "SELECT count(*) FROM run_case WHERE position_index IS NOT NULL");
+    const long long happened = scalar(d.path,
+                                      "SELECT count(*) FROM run_case r JOIN outcome o USING (case_key) "
+                                      "WHERE r.position_index IS NOT NULL AND o.failure_time_s IS NOT NULL");
+    CHECK(failure_runs == 84);
+    CHECK(10 * happened >= 9 * failure_runs);  // issue 12: the failure actually happens in at least 90 %
+  }
+
   TEST_CASE("query of an approach store and a departure store gives P per offloading = 1 - (1 - Pa)(1 - Pd)") {
     const TempFile a("offloading_a"), d("offloading_d"), a2("offloading_a2");
     REQUIRE(run_offrisk("run " + data("small_joint_campaign.toml") + " --db " + a.path + " --threads 2").status == 0);
