@@ -175,8 +175,8 @@ TEST_SUITE("engine/failure") {
     const TraceSample* before = nullptr;
     const TraceSample* after = nullptr;
     for (const TraceSample& t : r.trace) {
-      if (t.time < *r.out.failure_time) before = &t;
-      if (t.time >= *r.out.failure_time && !after) after = &t;
+      if (t.t < *r.out.failure_time) before = &t;
+      if (t.t >= *r.out.failure_time && !after) after = &t;
     }
     REQUIRE(before);
     REQUIRE(after);
