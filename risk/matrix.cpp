@@ -17,6 +17,21 @@ std::uint64_t fnv1a(std::uint64_t h, std::string_view s) noexcept {
 
 Matrix expand_matrix(const scenarios::Campaign& c) {
   Matrix m;
+  // the joint form: cell i is the campaign's [[climate.cell]] i, sector indices i, i, i
+  for (std::size_t i = 0; i < c.cells.size(); ++i) {
+    const scenarios::JointCell& j = c.cells[i];
+    EnvironmentCell cell;
+    cell.wind = cell.waves = cell.current = static_cast<int>(i);
+    cell.probability = j.probability;
+    cell.env = c.base.run.env;
+    cell.env.wind_speed = j.wind_speed;
+    cell.env.wind_from = j.wind_from;
+    cell.env.hs = j.hs;
+    cell.env.tp = j.tp;
+    cell.env.waves_from = j.waves_from;
+    cell.env.current_n = {j.current_speed * std::cos(j.current_towards), j.current_speed * std::sin(j.current_towards)};
+    m.cells.push_back(cell);
+  }
   for (std::size_t w = 0; w < c.wind.size(); ++w) {
     for (std::size_t h = 0; h < c.waves.size(); ++h) {
       for (std::size_t k = 0; k < c.current.size(); ++k) {
@@ -95,6 +110,10 @@ std::uint64_t case_key(std::uint64_t inputs, const scenarios::Campaign& c, const
                            e.hs, e.tp, e.waves_from, e.current_n.x(), e.current_n.y()));
   h = fnv1a(h, fmt::format("failure={};", engine::failure_name(run.failure.type)));
   if (run.failure.type != engine::FailureType::kNone) {
+    // a departure's failure position is a distance while leaving (engine/failure.hpp); the
+    // engine of "offrisk-engine/3" ignored it, so these keys say so and never meet a result
+    // of that engine (an approach's keys are unchanged)
+    if (s.kind == engine::ScenarioKind::kDeparture && run.failure.at_distance) h = fnv1a(h, "departure_at=leaving;");
     h = fnv1a(h, fmt::format("at={:.17g};p={:.17g},{:.17g},{:.17g},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g};",
                              run.failure.at_distance.value_or(-1.0), p.detection_delay, p.clear_time, p.human_delay,
                              p.tug, p.squall_peak_speed, p.squall_from, p.squall_rise_time, p.squall_hold_time,

@@ -20,7 +20,9 @@ namespace offrisk::risk {
 constexpr const char* kEngineModelVersion = "offrisk-engine/4";
 
 /// One environment cell: one sector of each component and the product of their
-/// probabilities (uncorrelated components, campaign.md §2).
+/// probabilities (uncorrelated components, campaign.md §2); or, for a campaign in the
+/// joint form ([[climate.cell]]), its i-th cell with the sector indices i, i, i, so that
+/// the store, resume, refinement and query see the same identity scheme.
 struct EnvironmentCell {
   int wind = 0, waves = 0, current = 0;  ///< sector indices
   double probability = 0.0;              ///< p_e [-]
@@ -57,7 +59,10 @@ constexpr std::uint64_t kFnvOffset = 0xcbf29ce484222325ull;  ///< its offset bas
 /// The key of a case: FNV-1a 64 over the canonical text of the campaign's physical inputs
 /// (every input file's content, the simulation settings), the cell's environment, the
 /// failure, its position and parameters, and kEngineModelVersion. Doubles are written with
-/// 17 significant digits, so equal inputs give equal keys on every machine.
+/// 17 significant digits, so equal inputs give equal keys on every machine. A departure's
+/// failure at a distance (while leaving, engine/failure.hpp) also carries a marker: the
+/// engine before that rule ignored such a position, and its stored results must not be
+/// taken for these.
 std::uint64_t case_key(const scenarios::Campaign& c, const engine::ApproachCase& run);
 
 /// The part of every case key that only the campaign decides (kEngineModelVersion and the

@@ -43,6 +43,7 @@ offrisk_test(offrisk_scenarios_tests
   scenarios_vessel_file_test.cpp)
 
 offrisk_test(offrisk_risk_tests
+  risk_joint_cells_test.cpp
   risk_matrix_test.cpp
   risk_query_test.cpp
   risk_refine_test.cpp
@@ -65,7 +66,8 @@ add_dependencies(offrisk_cli_tests offrisk)
 
 # `offrisk run` on the small campaign of tests/data: runs the binary, reads its stores
 offrisk_test(offrisk_campaign_tests
-  tools_campaign_test.cpp)
+  tools_campaign_test.cpp
+  tools_campaigns_cli_test.cpp)
 target_link_libraries(offrisk_campaign_tests PRIVATE SQLite::SQLite3)
 add_dependencies(offrisk_campaign_tests offrisk)
 if(OFFRISK_WITH_MPI AND MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
@@ -76,6 +78,7 @@ endif()
 # the bundled study, the limits file's errors and the store, through the binary
 offrisk_test(offrisk_limits_tests
   risk_limits_test.cpp
+  risk_threshold_campaign_test.cpp
   tools_limits_cli_test.cpp)
 target_link_libraries(offrisk_limits_tests PRIVATE offrisk::risk offrisk::db TBB::tbb)
 add_dependencies(offrisk_limits_tests offrisk)
