@@ -109,7 +109,9 @@ void read_joint_cells(Section& climate, Campaign& c) {
       continue;
     }
     // two equal cells would be the same Cases, stored twice, as two equal sectors
-    const auto same_angle = [](double a_deg, double b_rad) { return std::fmod(a_deg - b_rad / eng::kDeg, 360.0) == 0.0; };
+    const auto same_angle = [](double a_deg, double b_rad) {
+      return std::abs(std::remainder(a_deg - b_rad / eng::kDeg, 360.0)) < 1e-9;
+    };
     for (std::size_t i = 0; i < c.cells.size(); ++i) {
       const JointCell& o = c.cells[i];
       if (same_angle(*wind_from, o.wind_from) && *wind * eng::kKnot == o.wind_speed && same_angle(*waves_from, o.waves_from) &&

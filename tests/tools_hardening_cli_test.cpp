@@ -267,6 +267,23 @@ TEST_SUITE("tools/hardening: validate, then fail after creating a store") {
   }
 }
 
+TEST_SUITE("tools/hardening: validate, then fail after creating a store") {
+  TEST_CASE("two equal joint cells (directions modulo 360 deg) are refused by every command at the second") {
+    const Sandbox box;
+    const std::string campaign = box.path("tests/data/small_joint_campaign.toml");
+    edit(campaign,
+         "wind_from_deg = 5.0\nwind_speed_knots = 10.0\nwaves_from_deg = 5.0\nhs_m = 1.0\ntp_s = 8.0\n"
+         "current_towards_deg = 185.0\ncurrent_speed_knots = 0.5",
+         "wind_from_deg = -325.0\nwind_speed_knots = 25.0\nwaves_from_deg = 5.0\nhs_m = 2.5\ntp_s = 10.0\n"
+         "current_towards_deg = 245.0\ncurrent_speed_knots = 2.0");
+    for (const std::string& cmd : {"validate " + campaign, "matrix " + campaign,
+                                   "run " + campaign + " --db " + box.path("new.db")}) {
+      check_refused(box, cmd, campaign + ":35:17: climate.cell[2].wind_from_deg: the same environment as climate.cell[1]");
+    }
+    CHECK_FALSE(fs::exists(box.path("new.db")));
+  }
+}
+
 TEST_SUITE("tools/hardening: hangs") {
   TEST_CASE("a FIFO, /dev/zero or a directory as an input file is refused before it is read") {
     const Sandbox box;
