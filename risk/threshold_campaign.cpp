@@ -161,7 +161,8 @@ std::string threshold_campaign_text(const scenarios::LimitStudy& study, const st
   t += fmt::format("#   scenario, approaches_per_year, seed, [simulation], [[failure]] and [failure_parameters]: from\n"
                    "#   the template campaign \"{}\" ({}), where their sources are stated\n", templ.name, spec.template_path);
   for (const std::string& n : notes) t += n + "\n";
-  t += fmt::format("name = {}\n", quoted(templ.name));
+  // named after the file written (default.toml: "default"), the template's name says where it came from
+  t += fmt::format("name = {}\n", quoted(spec.output_path.stem().string()));
   t += fmt::format("description = {}\n",
                    quoted(fmt::format("{} at {} x the weather-window limit of study {} ({}, {}): {} joint cells",
                                       templ.name, num(spec.fraction), study.name, op_name, config, cells.size())));

@@ -28,7 +28,7 @@ TEST_SUITE("db/report_reader") {
     CHECK(campaign->row.approaches_per_year == 77.0);
     const std::vector<db::InputFileRow> inputs = db::read_input_files(store, campaign->campaign_id);
     REQUIRE(inputs.size() == 4);
-    CHECK(inputs[0].path == "scenarios/campaigns/default.toml");
+    CHECK(inputs[0].path == "scenarios/campaigns/west_africa_sectors.toml");
     CHECK(inputs[3].path == "scenarios/cases/../facilities/spread_fpso_west_africa.toml");
     CHECK(inputs[2].content.find(testing::kHostileVesselName) == std::string::npos);  // TOML-quoted in the file
     const std::vector<risk::RoundRecord> rounds = db::read_rounds(store, campaign->campaign_id);

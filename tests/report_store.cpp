@@ -95,7 +95,7 @@ void write_report_store(const std::string& path, const std::string& source_dir, 
   }
   db::insert_input_files(
       store, id,
-      {{"scenarios/campaigns/default.toml", "1", slurp(source_dir + "/scenarios/campaigns/default.toml")},
+      {{"scenarios/campaigns/west_africa_sectors.toml", "1", slurp(source_dir + "/scenarios/campaigns/west_africa_sectors.toml")},
        {"scenarios/cases/calm.toml", "2", slurp(source_dir + "/scenarios/cases/calm.toml")},
        {"scenarios/cases/../vessels/kvlcc2_ballast.toml", "3", vessel},
        {"scenarios/cases/../facilities/spread_fpso_west_africa.toml", "4",

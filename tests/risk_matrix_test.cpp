@@ -12,7 +12,7 @@ using offrisk::testing::source_path;
 
 TEST_SUITE("risk/matrix") {
   TEST_CASE("the default campaign expands to 3024 failure runs and 216 reference runs") {
-    const auto c = scenarios::load_campaign(source_path("scenarios/campaigns/default.toml"));
+    const auto c = scenarios::load_campaign(source_path("scenarios/campaigns/west_africa_sectors.toml"));
     const risk::Matrix m = risk::expand_matrix(c);
     CHECK(m.cells.size() == 216);
     CHECK(m.failure_runs == 3024);
@@ -23,7 +23,7 @@ TEST_SUITE("risk/matrix") {
   }
 
   TEST_CASE("environment cell probabilities sum to one and every case's weight is traceable") {
-    const auto c = scenarios::load_campaign(source_path("scenarios/campaigns/default.toml"));
+    const auto c = scenarios::load_campaign(source_path("scenarios/campaigns/west_africa_sectors.toml"));
     const risk::Matrix m = risk::expand_matrix(c);
     double cells = 0.0;
     for (const auto& e : m.cells) cells += e.probability;
@@ -40,8 +40,8 @@ TEST_SUITE("risk/matrix") {
   }
 
   TEST_CASE("case keys are unique, stable across loads, and follow the physics") {
-    const auto a = scenarios::load_campaign(source_path("scenarios/campaigns/default.toml"));
-    const auto b = scenarios::load_campaign(source_path("scenarios/campaigns/default.toml"));
+    const auto a = scenarios::load_campaign(source_path("scenarios/campaigns/west_africa_sectors.toml"));
+    const auto b = scenarios::load_campaign(source_path("scenarios/campaigns/west_africa_sectors.toml"));
     const risk::Matrix ma = risk::expand_matrix(a), mb = risk::expand_matrix(b);
     std::set<std::uint64_t> keys;
     for (std::size_t i = 0; i < ma.cases.size(); ++i) {

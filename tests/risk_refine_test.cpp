@@ -277,7 +277,7 @@ TEST_SUITE("risk/refine") {
   }
 
   TEST_CASE("the default campaign's round 1 has 30 deg sectors, position intervals and probabilities summing to 1") {
-    const auto c = scenarios::load_campaign(offrisk::testing::source_path("scenarios/campaigns/default.toml"));
+    const auto c = scenarios::load_campaign(offrisk::testing::source_path("scenarios/campaigns/west_africa_sectors.toml"));
     const risk::Matrix m = risk::expand_matrix(c);
     const RefineTable t = risk::initial_table(c, m);
     REQUIRE(t.cells.size() == 216);

@@ -28,7 +28,7 @@ bool same(const engine::Outcome& a, const engine::Outcome& b) {
 
 TEST_SUITE("risk/scheduler") {
   TEST_CASE("results do not depend on the number of worker threads and any case replays alone") {
-    const auto c = scenarios::load_campaign(offrisk::testing::source_path("scenarios/campaigns/default.toml"));
+    const auto c = scenarios::load_campaign(offrisk::testing::source_path("scenarios/campaigns/west_africa_sectors.toml"));
     const risk::Matrix m = risk::expand_matrix(c);
     std::vector<std::size_t> indices(12);
     std::iota(indices.begin(), indices.end(), std::size_t{30});  // a reference run and failures of cells 1-2
@@ -54,7 +54,7 @@ TEST_SUITE("risk/scheduler") {
   }
 
   TEST_CASE("a stop request ends the run after the blocks already handed on") {
-    const auto c = scenarios::load_campaign(offrisk::testing::source_path("scenarios/campaigns/default.toml"));
+    const auto c = scenarios::load_campaign(offrisk::testing::source_path("scenarios/campaigns/west_africa_sectors.toml"));
     const risk::Matrix m = risk::expand_matrix(c);
     std::vector<std::size_t> indices(6);
     std::iota(indices.begin(), indices.end(), std::size_t{0});
@@ -68,7 +68,7 @@ TEST_SUITE("risk/scheduler") {
 
 TEST_SUITE("risk/scheduler") {
   TEST_CASE("a diverging case is handed on with its status and reason, and the others go on") {
-    auto c = scenarios::load_campaign(offrisk::testing::source_path("scenarios/campaigns/default.toml"));
+    auto c = scenarios::load_campaign(offrisk::testing::source_path("scenarios/campaigns/west_africa_sectors.toml"));
     c.base.model.scenario.dt = 5000.0;  // absurd: RK4 over 5000 s of a ship diverges
     const risk::Matrix m = risk::expand_matrix(c);
     std::vector<std::size_t> indices{0, 1, 2};

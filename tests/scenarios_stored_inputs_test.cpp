@@ -30,7 +30,7 @@ std::string text_of(const std::string& relative) {
 
 /// The default campaign's inputs under the paths `offrisk run` stores them.
 std::vector<sc::InputFile> default_inputs() {
-  return {{"scenarios/campaigns/default.toml", text_of("scenarios/campaigns/default.toml")},
+  return {{"scenarios/campaigns/west_africa_sectors.toml", text_of("scenarios/campaigns/west_africa_sectors.toml")},
           {"scenarios/cases/../facilities/spread_fpso_west_africa.toml",
            text_of("scenarios/facilities/spread_fpso_west_africa.toml")},
           {"scenarios/cases/../vessels/kvlcc2_ballast.toml", text_of("scenarios/vessels/kvlcc2_ballast.toml")},
@@ -71,7 +71,7 @@ TEST_SUITE("scenarios/stored_inputs") {
     const std::vector<sc::StoredInputSummary> s = sc::summarize_inputs(default_inputs());
     REQUIRE(s.size() == 5);
     CHECK(s[0].kind == "campaign");
-    CHECK(s[0].name == "default");
+    CHECK(s[0].name == "west_africa_sectors");
     CHECK(s[1].kind == "facility");
     CHECK(s[1].name == "spread-moored FPSO, West Africa");
     CHECK(s[2].kind == "vessel");

@@ -135,7 +135,7 @@ TEST_SUITE("tools/campaigns") {
     CHECK(contains(text, "uniform over the written cells"));
     CHECK(!contains(text, "2026-"));  // no date: the same inputs give the same file
     const scenarios::Campaign c = scenarios::load_campaign(out);
-    CHECK(c.name == "small");
+    CHECK(c.name == "threshold");  // named after the file written, the template named in the header
     // of 0, 150 and 210 deg, 150 and 210 (from abaft the beam) set the tanker onto the FPSO:
     // each is a cell, or skipped with its limit 0; 0 deg is neither
     for (const char* d : {"150", "210"}) {
@@ -166,7 +166,8 @@ TEST_SUITE("tools/campaigns") {
                               data("small_campaign.toml") + " --threads 1";
     REQUIRE(run_offrisk(args1).status == 0);
     std::string a = slurp(again), b = text;
-    a.replace(a.find(again), again.size(), out);  // the header names the file written
+    a.replace(a.find(again), again.size(), out);  // the header names the file written ...
+    a.replace(a.find("name = \"again\""), 14, "name = \"threshold\"");  // ... and so does the name
     CHECK(a == b);
     // half the limit
     const std::string half = dir.file("half.toml");
@@ -191,6 +192,7 @@ TEST_SUITE("tools/campaigns") {
     std::string one = slurp(first), two = slurp(second);
     CHECK(contains(one, "results from the store " + store.path));
     one.replace(one.find(first), first.size(), second);
+    one.replace(one.find("name = \"first\""), 14, "name = \"second\"");
     CHECK(one == two);
   }
 

@@ -346,7 +346,7 @@ TEST_SUITE("tools/cli") {
   }
 
   TEST_CASE("matrix counts the default campaign's runs and refuses bad campaign files") {
-    const Run ok = run_offrisk("matrix " + source_path("scenarios/campaigns/default.toml") + " --json");
+    const Run ok = run_offrisk("matrix " + source_path("scenarios/campaigns/west_africa_sectors.toml") + " --json");
     CHECK(ok.status == 0);
     CHECK(contains(ok.out, "\"runs\": 3240"));
     CHECK(contains(ok.out, "\"failure_runs\": 3024"));

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The main job: install, build (release), run the standard trials of the bundled offtake
-# tanker (KVLCC2) and the bundled single approach runs, then the default risk campaign
+# tanker (KVLCC2) and the bundled single approach runs, the weather window, then the default risk campaign
 # into build/default-campaign.db (resumed if it is there) and its risk numbers.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,9 +26,15 @@ done
 echo "== the weather window (12 directions x approach/departure x 3 tug configurations): build/weather-window.db"
 "$offrisk" limits scenarios/limits/west_africa_spread.toml --db build/weather-window.db
 "$offrisk" report build/weather-window.db --html build/weather-window.html
-echo "== the default campaign (216 environments x 7 failures x 2 positions): build/default-campaign.db"
+echo "== the default campaign: the critical directions at the threshold of that window (written by offrisk limits --write-campaign), 7 failures x 2 positions: build/default-campaign.db"
 "$offrisk" matrix scenarios/campaigns/default.toml
 "$offrisk" run scenarios/campaigns/default.toml --db build/default-campaign.db
 echo "== the risk numbers of the default campaign, from the store alone"
 "$offrisk" query build/default-campaign.db
 "$offrisk" report build/default-campaign.db --html build/default-campaign.html
+echo "== the departure campaign, and P per offloading (approach + departure)"
+"$offrisk" run scenarios/campaigns/departure.toml --db build/departure-campaign.db
+"$offrisk" query build/default-campaign.db build/departure-campaign.db
+echo "== the sector campaign (216 environments at 25 kn, Hs 2.5 m, 1 kn x 7 failures x 2 positions): build/sector-campaign.db"
+"$offrisk" run scenarios/campaigns/west_africa_sectors.toml --db build/sector-campaign.db
+"$offrisk" query build/sector-campaign.db
