@@ -68,6 +68,23 @@ TEST_SUITE("tools/campaigns") {
     CHECK(10 * happened >= 9 * failure_runs);  // issue 12: the failure actually happens in at least 90 %
   }
 
+  TEST_CASE("the bundled default campaign, at the threshold of the weather window, fails in nine of ten failure runs "
+            "and its no-failure runs connect") {
+    const TempFile d("default_campaign");
+    const Run r = run_offrisk("run " + source_path("scenarios/campaigns/default.toml") + " --db " + d.path + " --threads 2");
+    REQUIRE(r.status == 0);
+    CHECK(scalar(d.path, "SELECT count(*) FROM outcome") == 90);
+    const long long failure_runs = scalar(d.path, "SELECT count(*) FROM run_case WHERE position_index IS NOT NULL");
+    const long long happened = scalar(d.path,
+                                      "SELECT count(*) FROM run_case r JOIN outcome o USING (case_key) "
+                                      "WHERE r.position_index IS NOT NULL AND o.failure_time_s IS NOT NULL");
+    CHECK(failure_runs == 84);
+    CHECK(10 * happened >= 9 * failure_runs);  // issue 12: the failure actually happens in at least 90 %
+    // at the limit the approach is controllable by its own criteria: every reference run connects
+    CHECK(scalar(d.path, "SELECT count(*) FROM run_case r JOIN outcome o USING (case_key) "
+                         "WHERE r.failure = 'none' AND o.status = 'connected'") == 6);
+  }
+
   TEST_CASE("query of an approach store and a departure store gives P per offloading = 1 - (1 - Pa)(1 - Pd)") {
     const TempFile a("offloading_a"), d("offloading_d"), a2("offloading_a2");
     REQUIRE(run_offrisk("run " + data("small_joint_campaign.toml") + " --db " + a.path + " --threads 2").status == 0);
