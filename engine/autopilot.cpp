@@ -100,8 +100,9 @@ double order_tugs(const AutopilotParams& p, const AutopilotInput& in, const Brid
       const double top = std::max(holdback, p.stern_tug_max_fraction * t.bollard_pull);
       // during a kick ahead for speed the tug keeps its pull: the kick's impulse is the point
       const double kick_pull = s.tug[k].force * std::cos(s.tug[k].direction - in.heading_off_track);
-      fx = in.time < s.kick_until && !s.kick_for_heading ? std::min(kick_pull, -holdback)
-                                                          : -std::clamp(pull_needed * share, holdback, top);
+      if (in.holding) fx = -holdback;
+      else if (in.time < s.kick_until && !s.kick_for_heading) fx = std::min(kick_pull, -holdback);
+      else fx = -std::clamp(pull_needed * share, holdback, top);
     }
     // the slow yaw moment, shared by bollard pull times lever: N = x_a Y - y_a X
     if (t.attachment != TugAttachment::kAlongside && lateral_weight > 0.0 && t.attach_b.x() != 0.0) {
@@ -220,6 +221,23 @@ bool needless_reversal(const AutopilotParams& p, const AutopilotInput& in, const
   return -dir * in.error[3] < speed_gate(p, in);
 }
 
+// The pull astern the working stern tugs give between them on the approach: their hold-back
+// and the top of the band within which they keep the speed [N].
+struct Band {
+  double lo, hi;
+};
+Band stern_tug_band(const AutopilotParams& p, const AutopilotInput& in) {
+  const int n = in.tugs_fast ? std::min(in.n_tugs, kMaxTugs) : 0;
+  Band b{0.0, 0.0};
+  for (int i = 0; i < n; ++i) {
+    const Tug& t = in.tugs[i];
+    if (!pulls_aft(t.attachment) || (in.tug_states && in.tug_states[i].failed)) continue;
+    b.lo += std::min(p.stern_tug_holdback, t.bollard_pull);
+    b.hi += p.stern_tug_max_fraction * t.bollard_pull;
+  }
+  return b;
+}
+
 // The engine as the trim: the telegraph step wanted now, one step from the present (or 0).
 int engine_want(const AutopilotParams& p, const AutopilotInput& in, const Bridge& b, const AutopilotState& s) {
   const int stop = telegraph_index(Telegraph::kStop);
@@ -231,17 +249,10 @@ int engine_want(const AutopilotParams& p, const AutopilotInput& in, const Bridge
     if (closing) return s.telegraph == stop ? -1 : 0;
     return s.telegraph < stop && in.error[3] <= 0.0 ? 1 : 0;
   }
-  const int up = s.telegraph < kTelegraphSteps - 1 && !(in.holding && s.telegraph >= stop) ? 1 : 0;
+  const int up = s.telegraph < kTelegraphSteps - 1 ? 1 : 0;
   const int down = s.telegraph > 0 ? -1 : 0;
-  const int n = in.tugs_fast ? std::min(in.n_tugs, kMaxTugs) : 0;
-  double lo = 0.0, hi = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const Tug& t = in.tugs[i];
-    if (!pulls_aft(t.attachment) || (in.tug_states && in.tug_states[i].failed)) continue;
-    lo += std::min(in.holding ? p.hold_tug_holdback : p.stern_tug_holdback, t.bollard_pull);
-    hi += p.stern_tug_max_fraction * t.bollard_pull;
-  }
-  if (hi > lo && !in.holding) {
+  const auto [lo, hi] = stern_tug_band(p, in);
+  if (hi > lo) {
     // the stern tug keeps the speed: the engine moves only when its pull leaves the band,
     // and only to a step that brings it nearer the band
     const auto miss = [&](int step) {
@@ -277,14 +288,7 @@ double speed_kick(const AutopilotParams& p, const AutopilotInput& in, const Brid
       in.time - s.last_engine < p.engine_interval || -in.error[3] < speed_gate(p, in)) {
     return 0.0;
   }
-  const int n = in.tugs_fast ? std::min(in.n_tugs, kMaxTugs) : 0;
-  double lo = 0.0, hi = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const Tug& t = in.tugs[i];
-    if (!pulls_aft(t.attachment) || (in.tug_states && in.tug_states[i].failed)) continue;
-    lo += std::min(p.stern_tug_holdback, t.bollard_pull);
-    hi += p.stern_tug_max_fraction * t.bollard_pull;
-  }
+  const auto [lo, hi] = stern_tug_band(p, in);
   // only with the tug already down to its hold-back, and dead slow ahead beyond its band
   const double x_dsa = b.engine_x(stop + 1);
   if (hi <= lo || b.engine_x(stop) - s.surge_demand > lo || x_dsa - s.surge_demand <= hi) return 0.0;

@@ -34,8 +34,9 @@
 //      VLCC's dead slow ahead is some 100 t at a creep, more than a stern tug holds): a
 //      kick ahead for speed, dead slow ahead for the time that gives the momentum missing,
 //      tau = (m + m_x) (u_ref - u) / (X_dsa - P_hold) with the tug keeping its pull (the
-//      hold-back P_hold) through the kick, within [kick_duration, speed_kick_max], at most once per speed_kick_interval.
-//      That is how a master closes the last cables on a tanker held back by a tug.
+//      hold-back P_hold) through the kick, within [kick_duration, speed_kick_max], at most
+//      once per speed_kick_interval. That is how a master closes the last cables on a
+//      tanker held back by a tug.
 //    - a tug on a towline (stern, centre lead aft) is ordered a bearing from the track, not
 //      from the ship's head: the tug stays where it is while the tanker yaws, so its pull
 //      along the track restores the heading (approach.cpp turns the order into b each step).
