@@ -80,11 +80,11 @@ void call_off(const ApproachScenario& sc, const Look& k, Run& run, Outcome& out)
 void connect_when_ready(const ApproachModel& m, const Look& k, Run& run, Outcome& out) noexcept {
   const ApproachScenario& sc = m.scenario;
   // the crew heave the hawser in with the pick-up winch: slack, or only a little stretched
-  const bool slack =
+  const bool heaved_in =
       !m.hawser || hawser_tension(*m.hawser, chock_distance(run.s.x, m.bow_chock_b, run.placed.hawser_point_n)) <=
                        sc.connect_max_tension;
   if (run.phase == Phase::kApproach && (k.bow - run.tr.point).norm() <= sc.connect_tolerance &&
-      k.speed_over_ground <= sc.connect_speed && slack) {
+      k.speed_over_ground <= sc.connect_speed && heaved_in) {
     run.phase = Phase::kHold;
     run.hawser.connected = m.hawser.has_value();
     run.hold_start = run.s.time;

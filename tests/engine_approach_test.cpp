@@ -89,6 +89,31 @@ TEST_SUITE("engine/approach") {
     CHECK(std::abs(across_before) <= 150.0);
   }
 
+  TEST_CASE("an approach that runs past the connection point too fast to connect is called off there and does not hit the FPSO") {
+    auto sc = bundled_case("calm");
+    for (double& u : sc.model.scenario.speed_by_distance.y) u = 1.5 * kKnot;  // no slowing down: 1.5 kn to the end
+    std::vector<TraceSample> trace;
+    const Outcome o = simulate_approach(sc.model, sc.run, &trace);
+    INFO("status " << status_name(o.status) << ": " << o.reason);
+    // at 1.5 kn 80 m off the FPSO's stern the backing off may still cross its domain (a near
+    // miss), but it must not reach the hull
+    CHECK(o.status != RunStatus::kCollision);
+    CHECK(o.status != RunStatus::kTimeout);
+    REQUIRE(o.abort_time);
+    CHECK_FALSE(o.time_to_connect);
+    // called off at the overshoot, not by the funnel or the clock
+    double d_at_abort = 0.0, across_at_abort = 0.0;
+    for (const TraceSample& t : trace) {
+      if (t.t > *o.abort_time) break;
+      d_at_abort = t.distance_to_go;
+      across_at_abort = t.cross_track;
+    }
+    CHECK(d_at_abort < 0.0);
+    CHECK(d_at_abort > -sc.model.scenario.connect_tolerance - 10.0);  // within a trace interval of the limit
+    CHECK(std::abs(across_at_abort) < sc.model.scenario.abort_cross_track);
+    CHECK(*o.abort_time < sc.model.scenario.abort_after);
+  }
+
   TEST_CASE("an approach not connected after abort_after is called off") {
     auto sc = bundled_case("calm");  // connects after ~4300 s
     sc.model.scenario.abort_after = 1000.0;
