@@ -54,6 +54,7 @@ if(OFFRISK_EIGEN_NAN_INIT)
 endif()
 
 add_subdirectory(engine)
+add_subdirectory(hydro)
 add_subdirectory(scenarios)
 add_subdirectory(risk)
 add_subdirectory(reports)

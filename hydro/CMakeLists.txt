@@ -1,0 +1,12 @@
+# offrisk_hydro: the N-body hydrodynamic core (WAMIT databases, retardation functions, the
+# Cummins equation). Depends on Eigen, and on fmt for its error messages; nothing of ours.
+add_library(offrisk_hydro
+  cummins.cpp
+  error.cpp
+  retardation.cpp
+  state_space.cpp
+  wamit.cpp)
+add_library(offrisk::hydro ALIAS offrisk_hydro)
+target_include_directories(offrisk_hydro PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(offrisk_hydro PUBLIC Eigen3::Eigen PRIVATE fmt::fmt offrisk::warnings)
+target_compile_features(offrisk_hydro PUBLIC cxx_std_17)
