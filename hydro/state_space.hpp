@@ -33,11 +33,13 @@ namespace offrisk::hydro {
 struct StateSpaceOptions {
   double relative_error = 0.02;  ///< target ε per entry [-], > 0 (2 %: the issue's kernel tolerance)
   int min_order = 2;             ///< smallest ERA order tried [-], >= 1
-  int max_order = 24;            ///< largest ERA order tried [-], >= min_order
+  int max_order = 32;            ///< largest ERA order tried [-], >= min_order; 32 fits every bundled entry to 2 %
   int hankel_samples = 200;      ///< samples used to build the Hankel matrices (kernel decimated to fit) [-], >= 8
   /// An entry whose peak |K_ij| is below this fraction of sqrt(peak|K_ii| peak|K_jj|) of the
-  /// same kind of modes (translation/rotation, largest over all bodies) is left out [-].
-  double negligible = 1e-6;
+  /// same kind of modes (translation/rotation, largest over all bodies) is left out [-]:
+  /// at 0.1 % it adds less force than the 2 % fit error of the diagonal, and such entries
+  /// are mostly panel-code noise (the sway–surge terms of an axisymmetric body).
+  double negligible = 1e-3;
 };
 
 /// One mode of the realisation: a real pole (1 state) or a complex pair (2 states).

@@ -132,3 +132,15 @@ add_test(NAME "ctest: a doctest filter that matches no test case fails, it does 
          COMMAND offrisk_db_tests "--test-case=no test case has this name")
 set_tests_properties("ctest: a doctest filter that matches no test case fails, it does not pass having run nothing"
                      PROPERTIES FAIL_REGULAR_EXPRESSION "${OFFRISK_NO_TEST_RAN}" WILL_FAIL TRUE)
+
+# the hydrodynamic core (hydro/): WAMIT readers, retardation functions, the Cummins equation,
+# on the bundled databases of hydro/data
+offrisk_test(offrisk_hydro_tests
+  hydro_cummins_test.cpp
+  hydro_retardation_test.cpp
+  hydro_wamit_test.cpp)
+target_link_libraries(offrisk_hydro_tests PRIVATE offrisk::hydro)
+
+# the Cummins step under a counting operator new: its own binary, single-threaded
+offrisk_test(offrisk_hydro_allocation_tests hydro_no_allocation_test.cpp)
+target_link_libraries(offrisk_hydro_allocation_tests PRIVATE offrisk::hydro)
