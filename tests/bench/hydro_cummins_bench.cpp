@@ -1,0 +1,69 @@
+// Benchmark of the Cummins core: one 3-hour run (108 000 steps at dt 0.1 s) of two 6-DOF
+// bodies with every body-to-body term (the bundled RM3 float and spar, 12 x 12), forced in
+// heave and surge by a caller callback of two sinusoids (the irregular-sea wave loads of
+// issue 13 are not built yet), with the state-space and the direct (60 s kernel)
+// convolution. The issue's aim: under 1 s on one core with the state-space convolution;
+// the direct/state-space ratio is the figure to report.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <string>
+
+#include "hydro/cummins.hpp"
+#include "hydro/retardation.hpp"
+#include "hydro/state_space.hpp"
+#include "hydro/wamit.hpp"
+
+namespace {
+
+using namespace offrisk::hydro;
+
+CumminsModel rm3_model(Convolution conv) {
+  WamitReadOptions ro;
+  ro.symmetry_tolerance = 0.2;  // the RM3 run's stated non-reciprocity (hydro/data/README.md)
+  const WamitDatabase db =
+      read_wamit(std::string(OFFRISK_SOURCE_DIR) + "/hydro/data/wecsim-rm3/rm3", {1025.0, 9.81, 1.0}, ro);
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(12, 12);
+  m.topLeftCorner(6, 6) = rigid_body_mass(1025.0 * 725.83, Eigen::Vector3d::Zero(),
+                                          Eigen::Vector3d(2.0907e7, 2.1306e7, 3.7085e7).asDiagonal());
+  m.bottomRightCorner(6, 6) = rigid_body_mass(1025.0 * 886.69, Eigen::Vector3d::Zero(),
+                                              Eigen::Vector3d(9.4420e7, 9.4407e7, 2.8542e7).asDiagonal());
+  // a soft horizontal spring per body (a mooring stand-in, ω ≈ 0.05 rad/s without added mass)
+  // so that surge, sway and yaw stay bounded
+  Eigen::MatrixXd c = db.hydrostatics;
+  for (int b = 0; b < 2; ++b)
+    for (int d : {0, 1, 5}) c(6 * b + d, 6 * b + d) += 0.0025 * m(6 * b + d, 6 * b + d);
+  CumminsModel model = make_cummins_model(m, *db.radiation.added_mass_infinite, c);
+  const RetardationKernel k = retardation_kernel(db.radiation);
+  if (conv == Convolution::kDirect) set_direct_convolution(model, k);
+  if (conv == Convolution::kStateSpace) set_state_space_convolution(model, fit_state_space(k));
+  return model;
+}
+
+void run_three_hours(benchmark::State& state, Convolution conv) {
+  const CumminsModel model = rm3_model(conv);
+  const auto force = [](double t, const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::VectorXd& f) {
+    f(2) = 2e5 * std::sin(0.8 * t);
+    f(0) = 5e4 * std::sin(0.8 * t + 0.3);
+    f(8) = 1e5 * std::sin(0.6 * t);
+  };
+  double heave = 0.0;
+  for (auto _ : state) {
+    CumminsWorkspace w = make_workspace(model);
+    for (int n = 0; n < 108000; ++n) step(model, w, force);
+    heave = w.position(2);
+    benchmark::DoNotOptimize(heave);
+    if (w.status != CumminsStatus::kOk) state.SkipWithError("diverged");
+  }
+  state.counters["states"] = model.convolution == Convolution::kStateSpace ? model.realisation.states : 0;
+  state.counters["kernel_pairs"] = static_cast<double>(model.pair_i.size());
+}
+
+void BM_Rm3ThreeHoursStateSpace(benchmark::State& state) { run_three_hours(state, Convolution::kStateSpace); }
+void BM_Rm3ThreeHoursDirect(benchmark::State& state) { run_three_hours(state, Convolution::kDirect); }
+
+}  // namespace
+
+BENCHMARK(BM_Rm3ThreeHoursStateSpace)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Rm3ThreeHoursDirect)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_MAIN();
