@@ -13,13 +13,15 @@
 //   * below the lowest data frequency ω_1, B rises linearly from B(0) = 0 (radiation
 //     damping vanishes at zero frequency in deep water);
 //   * between data frequencies, B is piecewise linear through the data;
-//   * above the highest used frequency ω_e, B(ω) = B(ω_e) (ω_e/ω)^p (default p = 3, after
-//     the asymptotic decay used by Perez & Fossen 2008, "Time- vs. frequency-domain
-//     identification of parametric radiation force models for marine structures at zero
-//     speed", Modeling, Identification and Control 29(1)), sampled piecewise linearly on a
-//     geometric grid to ω_c = tail_end_factor · ω_e and zero beyond (the truncation this
-//     leaves is B(ω_e) ω_e / ((p − 1) tail_end_factor^(p−1)) of ∫B dω at most);
-//     p = 0 means plain truncation at ω_e;
+//   * above the highest used frequency ω_e, B(ω) = B(ω_e) (ω_e/ω)^p, sampled piecewise
+//     linearly on a geometric grid to ω_c = tail_end_factor · ω_e and zero beyond (the part
+//     of the power law this cuts off is B(ω_e) ω_e / ((p − 1) tail_end_factor^(p−1)), i.e.
+//     1/800 of B(ω_e) ω_e at the defaults). p = 3 by default is a modelling choice, not a
+//     derivation: the true high-frequency decay depends on the body (Perez & Fossen 2008,
+//     "Time- vs. frequency-domain identification of parametric radiation force models for
+//     marine structures at zero speed", Modeling, Identification and Control 29(1), discuss
+//     the asymptotics); the tests show the identities below hold with it. p = 0 means plain
+//     truncation at ω_e;
 //   * optionally, negative diagonal damping (non-physical: it would feed energy in, seen
 //     at the shortest periods of under-resolved panel runs) is set to zero.
 // The cosine integral of a piecewise-linear curve is evaluated exactly (segment by

@@ -272,23 +272,45 @@ RadiationData read_wamit_1(const std::string& path, const WamitUnits& units, con
 
 namespace {
 
-/// Shared reader of the `.3` and `.4` layout: PER β I |X̄| phase Re Im. force_like: scale
-/// by ρ g L^2 (forces) and ρ g L^3 (moments); otherwise by 1 and 1/L (RAOs).
-WaveTransferData read_transfer(const std::string& path, const WamitUnits& units, bool force_like) {
+enum class Transfer { kForce, kRao, kDrift };
+
+/// Shared reader of the `.3`/`.4` layout, PER β I |X̄| phase Re Im, and of the `.9` layout,
+/// PER β1 β2 I |F̄| phase Re Im. Scales: forces ρ g L^2 / moments ρ g L^3 (`.3`),
+/// translations 1 / rotations 1/L (`.4`), drift forces ρ g L / moments ρ g L^2 (`.9`).
+/// `.9` rows with I < 0 (WAMIT's body-frame moments) are checked and skipped; β1 ≠ β2
+/// (bidirectional drift) is refused.
+WaveTransferData read_transfer(const std::string& path, const WamitUnits& units, Transfer kind) {
   const NumericFile f(path);
+  const bool drift = kind == Transfer::kDrift;
+  const std::size_t columns = drift ? 8 : 7, mode_col = drift ? 3 : 2;
+  const char* layout = drift ? "PER beta1 beta2 I |F| phase Re Im" : "PER beta I |X| phase Re Im";
   using Key = std::pair<double, double>;  // (PER, β)
   int max_mode = 0, max_mode_line = 0;
   std::set<double> periods, headings;
   std::set<int> modes;
-  for (const Line& l : f.lines()) {
-    f.expect_columns(l, 7, "PER beta I |X| phase Re Im");
+  std::vector<std::size_t> rows;  // the lines that carry a mode >= 1
+  for (std::size_t r = 0; r < f.lines().size(); ++r) {
+    const Line& l = f.lines()[r];
+    f.expect_columns(l, columns, layout);
     const double per = f.number(l, 0, "PER");
     if (per <= 0.0) f.fail(l.number, fmt::format("the period is not valid (got PER = {:g}, expected a period > 0 s)", per));
+    const double beta = f.number(l, 1, drift ? "beta1" : "beta");
+    if (drift && f.number(l, 2, "beta2") != beta)
+      f.fail(l.number, fmt::format("bidirectional mean drift is not supported (got beta1 = {:g}, beta2 = {:g} deg, "
+                                   "expected beta1 = beta2)",
+                                   beta, f.number(l, 2, "beta2")));
+    for (std::size_t c = mode_col + 1; c < columns; ++c) f.number(l, c, "value");
+    if (drift && !l.tokens[mode_col].empty() && l.tokens[mode_col].front() == '-') {
+      // a body-frame moment row (I = -4 … -6): its number is checked, the row is not used
+      const std::string positive(l.tokens[mode_col].substr(1));
+      f.mode(Line{l.number, {positive}}, 0, "I");
+      continue;
+    }
     periods.insert(per);
-    headings.insert(f.number(l, 1, "beta"));
-    const int m = f.mode(l, 2, "I");
+    headings.insert(beta);
+    const int m = f.mode(l, mode_col, "I");
     modes.insert(m);
-    for (std::size_t c = 3; c < 7; ++c) f.number(l, c, c == 3 ? "|X|" : c == 4 ? "phase" : c == 5 ? "Re" : "Im");
+    rows.push_back(r);
     if (m > max_mode) {
       max_mode = m;
       max_mode_line = l.number;
@@ -315,6 +337,15 @@ WaveTransferData read_transfer(const std::string& path, const WamitUnits& units,
   const auto nh = static_cast<int>(betas.size());
   out.values.assign(omegas.size() * betas.size(), Eigen::VectorXcd::Zero(n));
 
+  const auto scale_of = [&](int m) {
+    const bool rot = is_rotation(m - 1);
+    switch (kind) {
+      case Transfer::kForce: return units.rho * units.g * std::pow(units.ulen, rot ? 3 : 2);
+      case Transfer::kRao: return rot ? 1.0 / units.ulen : 1.0;
+      case Transfer::kDrift: return units.rho * units.g * std::pow(units.ulen, rot ? 2 : 1);
+    }
+    return 1.0;
+  };
   for (const auto& block : blocks) {
     const double omega = 2.0 * kPi / block.key.first;
     const int k = static_cast<int>(std::lower_bound(omegas.begin(), omegas.end(), omega) - omegas.begin());
@@ -322,13 +353,12 @@ WaveTransferData read_transfer(const std::string& path, const WamitUnits& units,
     Eigen::VectorXcd& v = out.values[static_cast<std::size_t>(k * nh + h)];
     std::set<int> seen;
     for (const std::size_t r : block.rows) {
+      if (!std::binary_search(rows.begin(), rows.end(), r)) continue;  // a skipped I < 0 row
       const Line& l = f.lines()[r];
-      const int m = f.mode(l, 2, "I");
+      const int m = f.mode(l, mode_col, "I");
       if (!seen.insert(m).second)
         f.fail(l.number, fmt::format("mode {} is given twice for {} (got 2 rows, expected 1)", m, describe(block.key)));
-      const double scale = force_like ? units.rho * units.g * std::pow(units.ulen, is_rotation(m - 1) ? 3 : 2)
-                                      : (is_rotation(m - 1) ? 1.0 / units.ulen : 1.0);
-      v(m - 1) = scale * std::complex<double>(f.number(l, 5, "Re"), f.number(l, 6, "Im"));
+      v(m - 1) = scale_of(m) * std::complex<double>(f.number(l, columns - 2, "Re"), f.number(l, columns - 1, "Im"));
     }
     if (seen.size() != modes.size())
       for (const int m : modes)
@@ -342,8 +372,15 @@ WaveTransferData read_transfer(const std::string& path, const WamitUnits& units,
 
 }  // namespace
 
-WaveTransferData read_wamit_3(const std::string& path, const WamitUnits& units) { return read_transfer(path, units, true); }
-WaveTransferData read_wamit_4(const std::string& path, const WamitUnits& units) { return read_transfer(path, units, false); }
+WaveTransferData read_wamit_3(const std::string& path, const WamitUnits& units) {
+  return read_transfer(path, units, Transfer::kForce);
+}
+WaveTransferData read_wamit_4(const std::string& path, const WamitUnits& units) {
+  return read_transfer(path, units, Transfer::kRao);
+}
+WaveTransferData read_wamit_9(const std::string& path, const WamitUnits& units) {
+  return read_transfer(path, units, Transfer::kDrift);
+}
 
 Eigen::MatrixXd read_wamit_hst(const std::string& path, const WamitUnits& units) {
   const NumericFile f(path);

@@ -2,24 +2,26 @@
 // body-to-body terms, dimensionalised to SI.
 //
 // Files (WAMIT User Manual, v7, chapter 4 "Definitions of output quantities" and the
-// numeric-output file formats of §4.2–4.9; WAMIT, Inc., Chestnut Hill MA):
+// layouts of its numeric output files; WAMIT, Inc., Chestnut Hill MA):
 //   .1    added mass and damping, rows `PER I J Ā B̄`. PER is the wave period [s], except
 //         PER = -1, the infinite-period (zero-frequency) limit A(0), and PER = 0, the
 //         zero-period (infinite-frequency) limit A(∞); those rows carry Ā only
 //         (`PER I J Ā`, 4 columns). A(∞) is the matrix the Cummins equation needs.
 //   .3    diffraction exciting force, rows `PER β I |X̄| phase Re(X̄) Im(X̄)`.
 //   .4    motion RAOs, same columns as .3.
+//   .9    mean drift force by pressure integration, rows `PER β1 β2 I |F̄| phase Re Im`.
 //   .hst  hydrostatic and gravitational restoring, rows `I J C̄`.
 // β is the direction the waves travel to, from +x toward +y [deg in the file]. Phases are
 // for WAMIT's time dependence Re{X e^{iωt}}, relative to the incident-wave elevation at
 // the origin; the complex values here are Re + i Im exactly as in the file.
 //
-// Dimensionalisation (WAMIT manual, §4.1), with L = ULEN, A the wave amplitude, ω [rad/s]:
+// Dimensionalisation (WAMIT manual, ch. 4), with L = ULEN, A the wave amplitude, ω [rad/s]:
 //   A_ij = ρ L^k Ā_ij,  B_ij = ρ ω L^k B̄_ij,   k = 3, 4, 5 for i,j both translations, mixed,
 //                                               both rotations;
 //   C_ij = ρ g L^k C̄_ij,                        k = 2, 3, 4 likewise;
 //   X_i  = ρ g A L^m X̄_i,                       m = 2 forces, 3 moments;
-//   ξ_i  = A L^-n ξ̄_i,                          n = 0 translations, 1 rotations.
+//   ξ_i  = A L^-n ξ̄_i,                          n = 0 translations, 1 rotations;
+//   F_i  = ρ g A² L^m F̄_i (mean drift),          m = 1 forces, 2 moments.
 // So results here are per metre of wave amplitude (A = 1 m): force [N/m], moment [N m/m],
 // translation [m/m], rotation [rad/m]. Mode numbers are 1-based in the files and 0-based
 // here: mode 6b + r (r = 0…5: surge, sway, heave, roll, pitch, yaw) belongs to body b.
@@ -47,7 +49,7 @@ namespace offrisk::hydro {
 /// The constants a WAMIT file is dimensionalised with. ρ is not in WAMIT's numeric files;
 /// g and ULEN are (the run's `.out` prints them): take them from the run.
 struct WamitUnits {
-  double rho = 1025.0;  ///< ρ water density [kg/m^3], > 0; sea water (ITTC 2011 at 15 °C: 1025.9)
+  double rho = 1025.0;  ///< ρ water density [kg/m^3], > 0; sea water (ITTC 2011 tables: 1025.9 at 15 °C, 35 g/kg)
   double g = 9.81;      ///< g gravitational acceleration [m/s^2], > 0; the run's value
   double ulen = 1.0;    ///< ULEN WAMIT's length scale [m], > 0; the run's value
 };
@@ -55,8 +57,10 @@ struct WamitUnits {
 /// What the reader checks beyond the format.
 struct WamitReadOptions {
   /// Largest accepted |A_ij(∞) - A_ji(∞)| / sqrt(|A_ii(∞) A_jj(∞)|) over all pairs [-],
-  /// >= 0. A radiation problem solved accurately gives a symmetric A(∞) (Newman 1977,
-  /// §6.15), so a larger asymmetry means a damaged or under-resolved run. The default
+  /// >= 0. An accurately solved radiation problem gives a symmetric A(∞) (Green's theorem;
+  /// Newman 1977, Marine Hydrodynamics, MIT Press), so a larger asymmetry means
+  /// a damaged or under-resolved run. Pairs whose diagonal product A_ii A_jj is zero are not
+  /// checked (there is no scale to judge them by). The default
   /// (2 %) passes both MSS runs (0.7 % and 0.04 %); the WEC-Sim RM3 run's horizontal
   /// body-to-body terms are 15 % off and need a stated, looser tolerance.
   double symmetry_tolerance = 0.02;
@@ -80,7 +84,8 @@ struct RadiationData {
 };
 
 /// Complex transfer functions per (frequency, heading, mode): exciting forces (`.3`) or
-/// motion RAOs (`.4`), per metre of wave amplitude, in SI (see the file comment).
+/// motion RAOs (`.4`) per metre of wave amplitude, or mean drift (`.9`) per square metre
+/// of it, in SI (see the file comment).
 struct WaveTransferData {
   int dofs = 0;                ///< 6N
   Eigen::VectorXd omega;       ///< ω [rad/s], ascending, size nw
@@ -101,6 +106,13 @@ WaveTransferData read_wamit_3(const std::string& path, const WamitUnits& units);
 
 /// Read a `.4` (RAO) file: translations unscaled [m/m], rotations scaled by 1/L [rad/m].
 WaveTransferData read_wamit_4(const std::string& path, const WamitUnits& units);
+
+/// Read a `.9` (mean drift by pressure integration) file, unidirectional (β1 = β2) only:
+/// forces scaled by ρ g L, moments by ρ g L^2, per square metre of wave amplitude [N/m²,
+/// N m/m²]. The mean drift is real: the value is Re + i Im of the file, Im ~ 0. Rows with
+/// I < 0 (the body-frame moments WAMIT adds) are checked and skipped: modes 1…6N are the
+/// global-frame values.
+WaveTransferData read_wamit_9(const std::string& path, const WamitUnits& units);
 
 /// Read a `.hst` file: C [N/m, N, N m] of size dofs × dofs. dofs is 6N from the largest
 /// mode in the file.

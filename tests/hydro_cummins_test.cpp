@@ -134,6 +134,40 @@ TEST_SUITE("hydro/cummins") {
     CHECK(std::abs((t[1] - t[0]) / n.damped_period() - 1.0) < 0.02);
   }
 
+  TEST_CASE("the direct convolution converges at second order in the time step, as stated") {
+    // FPSO heave alone, released from 1 m: the position at t = 20 s for h = 0.4, 0.2, 0.1 s
+    // against h = 0.025 s; halving h divides the error by about 4
+    const WamitDatabase db = offrisk::testing::fpso();
+    const RadiationData r = offrisk::testing::single_mode(db.radiation, 2);
+    const Eigen::MatrixXd mass = offrisk::testing::fpso_mass();
+    const auto heave_at_20s = [&](double h) {
+      Eigen::MatrixXd m = Eigen::MatrixXd::Identity(6, 6);
+      m(2, 2) = mass(2, 2);
+      Eigen::MatrixXd c = Eigen::MatrixXd::Zero(6, 6);
+      c(2, 2) = db.hydrostatics(2, 2);
+      CumminsOptions o;
+      o.time_step = h;
+      CumminsModel model = make_cummins_model(m, *r.added_mass_infinite, c, o);
+      RetardationOptions ro;
+      ro.time_step = h / 2.0;
+      set_direct_convolution(model, retardation_kernel(r, ro));
+      CumminsWorkspace w = make_workspace(model);
+      w.position(2) = 1.0;
+      const int steps = static_cast<int>(std::lround(20.0 / h));
+      for (int n = 0; n < steps; ++n) step(model, w, NoForce{});
+      return w.position(2);
+    };
+    const double reference = heave_at_20s(0.025);
+    const double e1 = std::abs(heave_at_20s(0.4) - reference);
+    const double e2 = std::abs(heave_at_20s(0.2) - reference);
+    const double e3 = std::abs(heave_at_20s(0.1) - reference);
+    CAPTURE(e1);
+    CAPTURE(e2);
+    CAPTURE(e3);
+    CHECK(std::log2(e1 / e2) == doctest::Approx(2.0).epsilon(0.25));
+    CHECK(std::log2(e2 / e3) == doctest::Approx(2.0).epsilon(0.25));
+  }
+
   TEST_CASE("without damping the coupled 6-DOF FPSO conserves its energy to 1e-5 over 1000 s at dt 0.1 s") {
     const WamitDatabase db = offrisk::testing::fpso();
     const CumminsModel m =

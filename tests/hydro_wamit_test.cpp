@@ -142,6 +142,22 @@ TEST_SUITE("hydro/wamit") {
     CHECK(close(r.at(0, 0)(3).imag(), 0.2));
   }
 
+  TEST_CASE("a .9 mean drift file scales forces by rho g L and moments by rho g L^2, and skips the I < 0 rows") {
+    std::string text;
+    for (int m : {1, 2, 3, 4, 5, 6, -4, -5, -6})
+      text += "  0.100000E+02  0.180000E+03  0.180000E+03  " + std::to_string(m) + "  2.0E+00  0.0E+00  " +
+              (m == 5 ? "-3.0E+00" : "2.0E+00") + "  1.0E-09\r\n";
+    const TempText f("drift.9", text);
+    const WaveTransferData d = read_wamit_9(f.path, {kRho, 9.81, 2.0});
+    CHECK(d.dofs == 6);
+    CHECK(close(d.heading(0), kPi));
+    CHECK(close(d.at(0, 0)(0).real(), kRho * 9.81 * 2.0 * 2.0));
+    CHECK(close(d.at(0, 0)(4).real(), kRho * 9.81 * 4.0 * -3.0));
+    const TempText bad("bidirectional.9", "  0.1E+02  0.0E+00  0.9E+02  1  1.0  0.0  1.0  0.0\n");
+    CHECK(error_of([&] { read_wamit_9(bad.path, {}); }) ==
+          bad.path + ":1: bidirectional mean drift is not supported (got beta1 = 0, beta2 = 90 deg, expected beta1 = beta2)");
+  }
+
   TEST_CASE("damaged files fail with the file, the line, and what was got and expected") {
     // lines 1-6: a valid one-body file with the pairs (1, 1) and (6, 6) at three periods
     const std::string good = "  -0.1E+01  1  1  1.0E+03\n"
