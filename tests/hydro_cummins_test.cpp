@@ -209,7 +209,7 @@ TEST_SUITE("hydro/cummins") {
     }
   }
 
-  TEST_CASE("with body-to-body terms the RM3 spar heaves when only the float is released; with body blocks it does not") {
+  TEST_CASE("with body-to-body terms the RM3 spar heaves when only the float is released, and with body blocks only it stays still") {
     const WamitDatabase db = offrisk::testing::rm3();
     for (const Coupling coupling : {Coupling::kFull, Coupling::kBodyBlocks}) {
       CAPTURE(static_cast<int>(coupling));
