@@ -68,8 +68,8 @@ bool has_damping(const RadiationData& r, int i) {
 TEST_SUITE("hydro/retardation") {
   TEST_CASE("B(omega) recovered from the 60 s kernel matches the damping within 2 % RMS over the data's range") {
     for (const char* name : {"fpso", "tanker", "rm3"}) {
-      CAPTURE(name);
       const std::string n(name);
+      CAPTURE(n);
       const WamitDatabase db = n == "fpso" ? offrisk::testing::fpso() : n == "tanker" ? offrisk::testing::tanker()
                                                                                     : offrisk::testing::rm3();
       const RadiationData& r = db.radiation;
@@ -109,8 +109,9 @@ TEST_SUITE("hydro/retardation") {
     // trusted: the FPSO for T >= 6.5 s (no irregular-frequency removal, see its README), the
     // tanker for T >= 5 s; every pair with |A_ij(∞)| above 5 % of sqrt(A_ii A_jj)
     for (const char* name : {"fpso", "tanker"}) {
-      CAPTURE(name);
-      const bool is_fpso = std::string(name) == "fpso";
+      const std::string n(name);
+      CAPTURE(n);
+      const bool is_fpso = n == "fpso";
       const RadiationData r = (is_fpso ? offrisk::testing::fpso() : offrisk::testing::tanker()).radiation;
       const double omega_max = 2.0 * 3.14159265358979323846 / (is_fpso ? 6.5 : 5.0);
       const auto est = ogilvie_infinite_added_mass(r, retardation_kernel(r));
@@ -152,8 +153,8 @@ TEST_SUITE("hydro/retardation") {
 
   TEST_CASE("the state-space fit reproduces every kept kernel entry within 2 % (L2) with a few states each") {
     for (const char* name : {"fpso", "tanker", "rm3"}) {
-      CAPTURE(name);
       const std::string n(name);
+      CAPTURE(n);
       const RadiationData r = (n == "fpso" ? offrisk::testing::fpso() : n == "tanker" ? offrisk::testing::tanker()
                                                                                      : offrisk::testing::rm3())
                                   .radiation;
