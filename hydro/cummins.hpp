@@ -39,8 +39,15 @@
 
 namespace offrisk::hydro {
 
+/// The state after a step: kOk, or kDiverged once any state became non-finite (final).
 enum class CumminsStatus { kOk, kDiverged };
-enum class Convolution { kNone, kDirect, kStateSpace };
+
+/// How the radiation memory μ is computed.
+enum class Convolution {
+  kNone,        ///< no memory (K = 0): an undamped body, for energy checks
+  kDirect,      ///< the truncated kernel summed over the velocity history (second order)
+  kStateSpace,  ///< the fitted modal realisation integrated with the body (fourth order)
+};
 
 struct CumminsOptions {
   double time_step = 0.1;  ///< h [s], > 0; 0.1 s resolves wave periods down to ~3 s with RK4

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <unistd.h>
@@ -65,6 +66,11 @@ struct TempText {
   TempText(const std::string& name, const std::string& text) {
     static int counter = 0;
     path = "/tmp/offrisk_hydro_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + "_" + name;
+    std::ofstream(path, std::ios::binary) << text;
+  }
+  /// At an exact path (for files that must share a stem), removed the same way.
+  struct Exact {};
+  TempText(Exact, std::string exact_path, const std::string& text) : path(std::move(exact_path)) {
     std::ofstream(path, std::ios::binary) << text;
   }
   ~TempText() { std::remove(path.c_str()); }

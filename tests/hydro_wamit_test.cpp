@@ -200,6 +200,14 @@ TEST_SUITE("hydro/wamit") {
           "/nonexistent/x.1:0: cannot open the file (expected a readable WAMIT output file)");
   }
 
+  TEST_CASE("a database whose .hst has another mode count than its .1 is refused") {
+    const TempText one("db.1", "  0.0E+00  1  1  1.0E+03\n  0.0E+00  6  6  1.0E+00\n  0.1E+02  1  1  1.0E+03  1.0E+00\n"
+                               "  0.1E+02  6  6  1.0E+00  1.0E+00\n");
+    const std::string stem = one.path.substr(0, one.path.size() - 2);
+    const TempText hst(TempText::Exact{}, stem + ".hst", "  1  1  0.0E+00\n  12  12  1.0E+00\n");
+    CHECK(error_of([&] { read_wamit(stem, {}); }) == stem + ".hst:0: the mode count differs from the .1 file's (got 12, expected 6)");
+  }
+
   TEST_CASE("damaged .3 and .hst files fail with file and line") {
     {
       const TempText f("bad.hst", "  1  1  0.0E+00\n  6  6  1.0E+00  2.0\n");

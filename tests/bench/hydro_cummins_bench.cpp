@@ -2,7 +2,7 @@
 // bodies with every body-to-body term (the bundled RM3 float and spar, 12 x 12), forced in
 // heave and surge by a caller callback of two sinusoids (the irregular-sea wave loads of
 // issue 13 are not built yet), with the state-space and the direct (60 s kernel)
-// convolution. The issue's aim: under 1 s on one core with the state-space convolution;
+// convolution (all 144 entries, and only the entries the fit keeps). The issue's aim: under 1 s on one core with the state-space convolution;
 // the direct/state-space ratio is the figure to report.
 #include <benchmark/benchmark.h>
 
@@ -18,7 +18,10 @@ namespace {
 
 using namespace offrisk::hydro;
 
-CumminsModel rm3_model(Convolution conv) {
+/// conv: the convolution; fitted_pairs_only: the direct convolution over only the kernel
+/// entries the state-space fit keeps (the others are below its negligible threshold), so
+/// that the two methods are compared on the same work.
+CumminsModel rm3_model(Convolution conv, bool fitted_pairs_only = false) {
   WamitReadOptions ro;
   ro.symmetry_tolerance = 0.2;  // the RM3 run's stated non-reciprocity (hydro/data/README.md)
   const WamitDatabase db =
@@ -34,14 +37,16 @@ CumminsModel rm3_model(Convolution conv) {
   for (int b = 0; b < 2; ++b)
     for (int d : {0, 1, 5}) c(6 * b + d, 6 * b + d) += 0.0025 * m(6 * b + d, 6 * b + d);
   CumminsModel model = make_cummins_model(m, *db.radiation.added_mass_infinite, c);
-  const RetardationKernel k = retardation_kernel(db.radiation);
+  RetardationKernel k = retardation_kernel(db.radiation);
+  const StateSpaceRadiation ss = fit_state_space(k);
+  if (fitted_pairs_only) k.active = (k.active.array() && (ss.order.array() > 0)).matrix();
   if (conv == Convolution::kDirect) set_direct_convolution(model, k);
-  if (conv == Convolution::kStateSpace) set_state_space_convolution(model, fit_state_space(k));
+  if (conv == Convolution::kStateSpace) set_state_space_convolution(model, ss);
   return model;
 }
 
-void run_three_hours(benchmark::State& state, Convolution conv) {
-  const CumminsModel model = rm3_model(conv);
+void run_three_hours(benchmark::State& state, Convolution conv, bool fitted_pairs_only = false) {
+  const CumminsModel model = rm3_model(conv, fitted_pairs_only);
   const auto force = [](double t, const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::VectorXd& f) {
     f(2) = 2e5 * std::sin(0.8 * t);
     f(0) = 5e4 * std::sin(0.8 * t + 0.3);
@@ -61,9 +66,11 @@ void run_three_hours(benchmark::State& state, Convolution conv) {
 
 void BM_Rm3ThreeHoursStateSpace(benchmark::State& state) { run_three_hours(state, Convolution::kStateSpace); }
 void BM_Rm3ThreeHoursDirect(benchmark::State& state) { run_three_hours(state, Convolution::kDirect); }
+void BM_Rm3ThreeHoursDirectFittedPairs(benchmark::State& state) { run_three_hours(state, Convolution::kDirect, true); }
 
 }  // namespace
 
 BENCHMARK(BM_Rm3ThreeHoursStateSpace)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Rm3ThreeHoursDirect)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Rm3ThreeHoursDirectFittedPairs)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_MAIN();
