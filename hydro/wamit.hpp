@@ -61,8 +61,8 @@ struct WamitReadOptions {
   /// Newman 1977, Marine Hydrodynamics, MIT Press), so a larger asymmetry means
   /// a damaged or under-resolved run. Pairs whose diagonal product A_ii A_jj is zero are not
   /// checked (there is no scale to judge them by). The default
-  /// (2 %) passes both MSS runs (0.7 % and 0.04 %); the WEC-Sim RM3 run's horizontal
-  /// body-to-body terms are 15 % off and need a stated, looser tolerance.
+  /// (2 %) passes both MSS runs (0.7 % and 0.04 %); the WEC-Sim RM3 run is 15 % off (the
+  /// float's surge–pitch and sway–roll pairs) and needs a stated, looser tolerance.
   double symmetry_tolerance = 0.02;
 };
 
