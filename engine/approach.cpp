@@ -35,7 +35,6 @@ using detail::Run;
 // the reported minimum distance may be this much above the true one, near the facility [m]
 constexpr double kMinDistanceTolerance = 0.5;
 
-bool on_towline(TugAttachment a) { return a == TugAttachment::kStern || a == TugAttachment::kCentreLeadAft; }
 
 Impact impact_of(const ApproachModel& m, const State& x, double time, const Contact& c) {
   Impact i;

@@ -19,7 +19,10 @@
 // procedures require (abort criteria on the position relative to the planned track and on
 // time): when the bow is more than abort_cross_track + d tan(abort_corridor) off the track
 // (a funnel narrowing to the connection point), or the bow has overshot the connection
-// point by more than connect_tolerance unconnected (with abort_cross_track set), or abort_after has
+// point by more than connect_tolerance unconnected (with abort_cross_track set), or it has
+// come within connect_tolerance of the point's abeam more than abort_missed_by off the
+// track (the point missed: at a creep no stern actuator moves a VLCC's bow sideways by
+// its own length of beam, and a master backs off and tries again), or abort_after has
 // passed without a connection, the mooring master follows the emergency procedure of
 // failure.hpp (no failure needed) and the run ends `aborted_clear` once clear — or a near
 // miss or collision on the way out. Without it such a run would only time out and its
@@ -94,6 +97,7 @@ struct ApproachScenario {
   double area_radius = 0.0;        ///< the manoeuvring area: a circle about the connection point [m]
   double abort_cross_track = 0.0;  ///< the mooring master calls the approach off when the bow is further off the track [m]; 0: never
   double abort_corridor = 0.0;     ///< ... widened by d tan(this) at distance to go d: a funnel [rad]
+  double abort_missed_by = 0.0;    ///< ... or when within connect_tolerance of the point's abeam further off the track than this [m]; 0: never
   double abort_after = 0.0;        ///< ... or when not connected this long after the start [s]; 0: never
   double dt = 0.5;                 ///< time step [s]
   double max_duration = 0.0;       ///< timeout [s]

@@ -14,7 +14,6 @@ namespace {
 
 // crab angle limits (assumption): beyond 45 deg the tanker would lie across the FPSO's
 // stern; the floor keeps the angle defined when the speed asked for is zero
-constexpr double kMaxCrab = 45.0 * kDeg;
 constexpr double kCrabSpeedFloor = 0.25;  // [m/s]
 
 Eigen::Vector2d bow_of(const ApproachModel& m, const State& x) {
@@ -61,9 +60,10 @@ void abort_after_detection(const FailureSpec& fail, Run& run, Outcome& out) noex
 // manoeuvre under the FPSO's stern), or no connection after abort_after
 void call_off(const ApproachScenario& sc, const Look& k, Run& run, Outcome& out) noexcept {
   const bool off_track =
-      sc.abort_cross_track > 0.0 &&
-      (std::abs(k.across) > sc.abort_cross_track + std::max(k.d, 0.0) * std::tan(sc.abort_corridor) ||
-       k.d < -sc.connect_tolerance);
+      (sc.abort_cross_track > 0.0 &&
+       (std::abs(k.across) > sc.abort_cross_track + std::max(k.d, 0.0) * std::tan(sc.abort_corridor) ||
+        k.d < -sc.connect_tolerance)) ||
+      (sc.abort_missed_by > 0.0 && k.d <= sc.connect_tolerance && std::abs(k.across) > sc.abort_missed_by);
   if (run.phase == Phase::kApproach && !out.abort_time &&
       (off_track || (sc.abort_after > 0.0 && run.s.time >= sc.abort_after))) {
     out.abort_time = run.s.time;

@@ -13,6 +13,8 @@
 namespace offrisk::engine {
 namespace {
 
+constexpr double kOnCentreline = 1.0;  // [m] (a towline within 1 m of it leads from the centreline)
+
 double round_to(double value, double step) {
   return step > 0.0 ? step * std::round(value / step) : value;
 }
@@ -40,8 +42,12 @@ RelativeFlow flow_of(const State& x, const Environment& env) {
   return relative_flow(x[kU] - uc, x[kV] - vc, x[kR]);
 }
 
-bool pulls_aft(TugAttachment a) {
-  return a == TugAttachment::kStern || a == TugAttachment::kCentreLeadAft;
+// The stern tugs that keep the speed by their pull astern: on a towline on the centreline.
+// A tug on a quarter chock (an escort on the port quarter) stands by on its line for the
+// heading: a steady pull astern from off the centreline would yaw the ship, and the lateral
+// pull that cancels it would set the ship sideways (no actuator forward to hold the bow).
+bool holds_back(const Tug& t) {
+  return on_towline(t.attachment) && std::abs(t.attach_b.y()) < kOnCentreline;
 }
 
 double telegraph_rps_at(const Vessel& v, int step) {
@@ -74,12 +80,18 @@ double order_tugs(const AutopilotParams& p, const AutopilotInput& in, const Brid
     return !in.tug_states || !in.tug_states[i].failed;
   };
   // pull astern the stern tugs must give with the engine at its present step
-  double aft_bp = 0.0, lateral_weight = 0.0;
+  double aft_bp = 0.0;
   for (int i = 0; i < n; ++i) {
-    if (!usable(i)) continue;
-    const Tug& t = in.tugs[i];
-    if (pulls_aft(t.attachment)) aft_bp += t.bollard_pull;
-    if (t.attachment != TugAttachment::kAlongside) lateral_weight += t.bollard_pull * std::abs(t.attach_b.x());
+    if (usable(i) && holds_back(in.tugs[i])) aft_bp += in.tugs[i].bollard_pull;
+  }
+  // the yaw moment is the holding-back tugs' work; a tug on a quarter line stands by, and
+  // takes it over when they fail (or when there are none)
+  const auto steers = [&](const Tug& t) {
+    return t.attachment != TugAttachment::kAlongside && (aft_bp <= 0.0 || holds_back(t) || !on_towline(t.attachment));
+  };
+  double lateral_weight = 0.0;
+  for (int i = 0; i < n; ++i) {
+    if (usable(i) && steers(in.tugs[i])) lateral_weight += in.tugs[i].bollard_pull * std::abs(in.tugs[i].attach_b.x());
   }
   // the tug follows the LQ's surge demand as it is (it is the speed loop's actuator); the
   // engine decisions use the filtered one (engine_want)
@@ -91,11 +103,12 @@ double order_tugs(const AutopilotParams& p, const AutopilotInput& in, const Brid
     if (!usable(i)) continue;
     if (in.tug_states && in.tug_states[i].reposition_left <= 0.0) delivered_n += tug_force_b(t, in.tug_states[i]).z();
     double fx = 0.0, fy = 0.0;
-    const double holdback = std::min(in.holding ? p.hold_tug_holdback : p.stern_tug_holdback, t.bollard_pull);
-    if (pulls_aft(t.attachment)) {
+    const double holdback =
+        holds_back(t) ? std::min(in.holding ? p.hold_tug_holdback : p.stern_tug_holdback, t.bollard_pull) : 0.0;
+    if (on_towline(t.attachment)) {
       // held on the hawser the stern tug gives a steady pull that keeps the hawser taut;
       // the engine (astern) is then the only surge control
-      const double share = aft_bp > 0.0 ? t.bollard_pull / aft_bp : 0.0;
+      const double share = aft_bp > 0.0 && holds_back(t) ? t.bollard_pull / aft_bp : 0.0;
       // within its band: the engine is eased (engine_want) rather than the tug driven to its limit
       const double top = std::max(holdback, p.stern_tug_max_fraction * t.bollard_pull);
       // during a kick ahead for speed the tug keeps its pull: the kick's impulse is the point
@@ -105,14 +118,14 @@ double order_tugs(const AutopilotParams& p, const AutopilotInput& in, const Brid
       else fx = -std::clamp(pull_needed * share, holdback, top);
     }
     // the slow yaw moment, shared by bollard pull times lever: N = x_a Y - y_a X
-    if (t.attachment != TugAttachment::kAlongside && lateral_weight > 0.0 && t.attach_b.x() != 0.0) {
+    if (steers(t) && lateral_weight > 0.0 && t.attach_b.x() != 0.0) {
       const double share = t.bollard_pull * std::abs(t.attach_b.x()) / lateral_weight;
       fy = (s.yaw_demand * share + t.attach_b.y() * fx) / t.attach_b.x();
     } else if (t.attachment == TugAttachment::kAlongside && t.attach_b.x() != 0.0) {
       fy = s.yaw_demand / t.attach_b.x();
       fy = t.attach_b.y() >= 0.0 ? std::min(fy, 0.0) : std::max(fy, 0.0);  // it only pushes
     }
-    if (pulls_aft(t.attachment)) {
+    if (on_towline(t.attachment)) {
       // within the towline's sector about dead astern: more pull astern for more lateral
       const double max_angle = in.holding ? p.hold_tug_max_angle : p.stern_tug_max_angle;
       const double tan_max = std::tan(max_angle);
@@ -122,11 +135,11 @@ double order_tugs(const AutopilotParams& p, const AutopilotInput& in, const Brid
     if (t.attachment == TugAttachment::kBow) fx = std::max(fx, 0.0);
     // a towline tug's order is a bearing from the track (it stays put while the ship yaws);
     // the forces above are in b
-    const double to_order = pulls_aft(t.attachment) ? in.heading_off_track : 0.0;
+    const double to_order = on_towline(t.attachment) ? in.heading_off_track : 0.0;
     const TugOrder& now = s.tug[k];
     double direction = fx == 0.0 && fy == 0.0 ? now.direction : wrap_pi(std::atan2(fy, fx) + to_order);
     direction = hysteretic_angle(direction, now.direction, p.tug_direction_step, p.tug_direction_dead_band);
-    if (pulls_aft(t.attachment)) {
+    if (on_towline(t.attachment)) {
       // no trip round the stern for a small lateral pull: the side the tug is on now (its
       // delivered direction, or the ordered one when it is still repositioning)
       const double on = in.tug_states && in.tug_states[i].reposition_left <= 0.0 ? in.tug_states[i].direction
@@ -231,7 +244,7 @@ Band stern_tug_band(const AutopilotParams& p, const AutopilotInput& in) {
   Band b{0.0, 0.0};
   for (int i = 0; i < n; ++i) {
     const Tug& t = in.tugs[i];
-    if (!pulls_aft(t.attachment) || (in.tug_states && in.tug_states[i].failed)) continue;
+    if (!holds_back(t) || (in.tug_states && in.tug_states[i].failed)) continue;
     b.lo += std::min(p.stern_tug_holdback, t.bollard_pull);
     b.hi += p.stern_tug_max_fraction * t.bollard_pull;
   }
@@ -266,6 +279,14 @@ int engine_want(const AutopilotParams& p, const AutopilotInput& in, const Bridge
     // more ahead only when the ship is really too slow: even dead slow ahead outpulls the
     // tug's band, and a VLCC slows by itself and the tug's hold-back along the profile
     if (dir > 0 && direction_of(s.telegraph + dir) > 0 && -in.error[3] < speed_gate(p, in)) return 0;
+    // nor to a step ahead that outpulls the band so far that before the order can be
+    // taken back (engine_interval) the ship gathers more way than the error that justified
+    // it (dead slow ahead against a tug at its top): that is the kick ahead's work, for a
+    // measured time
+    if (dir > 0 && direction_of(s.telegraph + dir) > 0) {
+      const double excess = b.engine_x(s.telegraph + dir) - s.surge_demand - hi;
+      if (excess / b.v->mass_matrix(0, 0) * p.engine_interval > speed_gate(p, in)) return 0;
+    }
     return dir != 0 && miss(s.telegraph + dir) < now && !needless_reversal(p, in, s, dir) ? dir : 0;
   }
   // no stern tug: the engine alone, with a dead band about its present step
@@ -292,9 +313,12 @@ double speed_kick(const AutopilotParams& p, const AutopilotInput& in, const Brid
   // only with the tug already down to its hold-back, and dead slow ahead beyond its band
   const double x_dsa = b.engine_x(stop + 1);
   if (hi <= lo || b.engine_x(stop) - s.surge_demand > lo || x_dsa - s.surge_demand <= hi) return 0.0;
-  // the tug keeps its hold-back through the kick (order_tugs)
+  // the tug keeps its hold-back through the kick (order_tugs); the shaft runs up to dead
+  // slow ahead at the engine's rate and down again after, the thrust ~ n^2: each ramp gives
+  // a third of the full thrust's impulse over its time, so the kick is a third of a ramp longer
   const double momentum = b.v->mass_matrix(0, 0) * -in.error[3];
-  return std::clamp(momentum / (x_dsa - lo), p.kick_duration, p.speed_kick_max);
+  const double ramp = b.v->engine.rate > 0.0 ? telegraph_rps_at(*b.v, stop + 1) / b.v->engine.rate : 0.0;
+  return std::clamp(momentum / (x_dsa - lo) + ramp / 3.0, p.kick_duration, p.speed_kick_max);
 }
 
 }  // namespace
@@ -311,7 +335,18 @@ void decide(const AutopilotParams& p, const AutopilotDesign& d, const AutopilotI
   const RelativeFlow flow = flow_of(x, in.env);
   const Loads idle = compute_loads(v, x, {0.0, 0.0}, in.env);
   const Eigen::Vector3d nu_r(flow.u, flow.v, flow.r);
-  const Eigen::Vector3d tau = -d.K * in.error - idle.total() - d.D * nu_r;
+  // the drift allowance (item 6), learnt from the cross-track offset
+  Eigen::Matrix<double, 6, 1> e = in.error;
+  if (p.drift_time > 0.0 && !in.holding && in.speed_ref >= p.drift_min_speed &&
+      std::abs(wrap_pi(e[2] - s.drift_allowance)) < p.drift_max) {
+    const double rate = -e[1] / (p.drift_time * p.drift_time * in.speed_ref);
+    // within drift_max, and the whole allowance (the current's crab and this) within kMaxCrab
+    const double crab = in.heading_off_track - in.error[2];
+    s.drift_allowance = std::clamp(s.drift_allowance + rate * dt, std::max(-p.drift_max, -kMaxCrab - crab),
+                                   std::min(p.drift_max, kMaxCrab - crab));
+  }
+  e[2] = wrap_pi(e[2] - s.drift_allowance);
+  Eigen::Vector3d tau = -d.K * e - idle.total() - d.D * nu_r;
   if (!s.filters_started) {
     s.surge_demand = tau.x();
     s.yaw_demand = 0.0;
@@ -337,6 +372,9 @@ void decide(const AutopilotParams& p, const AutopilotDesign& d, const AutopilotI
     fn_max = q_rudder * std::sin(rd.max_angle);
   }
   const bool useful = std::abs(lever) * fn_max >= p.rudder_min_moment_fraction * p.max_force.z();
+  // with no rudder inflow the tugs alone steer, with their order interval and hysteresis
+  // for a lag the gain's design does not know: the heading loop is slowed (item 7)
+  if (!useful) tau.z() = -p.tug_only_gain * d.K.row(2).dot(e) - idle.total().z() - d.D.row(2).dot(nu_r);
 
   // tugs: the speed by the stern tug's pull; the slow part of the yaw moment, or all of it
   // when the rudder has no inflow to steer with (a filtered demand on the only actuator
@@ -363,8 +401,8 @@ void decide(const AutopilotParams& p, const AutopilotDesign& d, const AutopilotI
   // the kick ahead: the heading is going and neither the rudder (no wash) nor the tugs
   // hold it: rudder hard over, a short burst ahead, then back to the step before
   if (!kicking && !in.holding && p.kick_step > 0 && in.time - s.last_kick >= p.kick_interval &&
-      s.telegraph <= stop && !useful && std::abs(in.error[2]) > p.kick_heading_error &&
-      in.error[2] * in.error[5] >= 0.0 && v.family == HullFamily::kMmg) {
+      s.telegraph <= stop && !useful && std::abs(e[2]) > p.kick_heading_error &&
+      e[2] * e[5] >= 0.0 && v.family == HullFamily::kMmg) {
     s.kick_return = s.telegraph;
     s.telegraph = std::min(stop + p.kick_step, kTelegraphSteps - 1);
     s.kick_until = in.time + p.kick_duration;
@@ -373,7 +411,7 @@ void decide(const AutopilotParams& p, const AutopilotDesign& d, const AutopilotI
     s.kick_for_heading = true;
   }
   if (in.time < s.kick_until && s.kick_for_heading) {
-    delta = std::copysign(v.rudder.max_angle, -in.error[2] * (lever > 0.0 ? 1.0 : -1.0));
+    delta = std::copysign(v.rudder.max_angle, -e[2] * (lever > 0.0 ? 1.0 : -1.0));
   }
   delta = hysteretic(delta, s.rudder, p.rudder_step, p.rudder_dead_band);
   if (in.time - s.last_rudder >= p.rudder_interval && delta != s.rudder) {

@@ -33,9 +33,12 @@
 //      ship is still too slow, but even dead slow ahead would outpull the tug's band (a
 //      VLCC's dead slow ahead is some 100 t at a creep, more than a stern tug holds): a
 //      kick ahead for speed, dead slow ahead for the time that gives the momentum missing,
-//      tau = (m + m_x) (u_ref - u) / (X_dsa - P_hold) with the tug keeping its pull (the
-//      hold-back P_hold) through the kick, within [kick_duration, speed_kick_max], at most
-//      once per speed_kick_interval. That is how a master closes the last cables on a
+//      tau = (m + m_x) (u_ref - u) / (X_dsa - P_hold) + t_ramp / 3 with the tug keeping
+//      its pull (the hold-back P_hold) through the kick, t_ramp the shaft's run-up to dead
+//      slow ahead at the engine's rate (with the thrust ~ n^2 a ramp gives a third of the
+//      impulse), within [kick_duration, speed_kick_max], at most once per
+//      speed_kick_interval. Dead slow ahead is not given as a trim when it would outrun the
+//      tug's band by more than the speed gate before it could be taken back. That is how a master closes the last cables on a
 //      tanker held back by a tug.
 //    - a tug on a towline (stern, centre lead aft) is ordered a bearing from the track, not
 //      from the ship's head: the tug stays where it is while the tanker yaws, so its pull
@@ -52,6 +55,28 @@
 //    force (or its bearing) moves back the way it came by take_back_steps or less only
 //    after that (a tug master asked for "pull 20 %" and then "back to 18 %" a minute later
 //    is being hunted); further the same way, or a larger change of mind, at once.
+// 6. The drift allowance, as a master reads the set off the chart: a lateral load the
+//    internal model does not cancel (sway is not allocated, item 4; leeway, a set the
+//    current allowance in the reference misses) makes the ship drift off the track at a
+//    steady rate that the LQ's proportional cross-track gain only slows. He lays off a
+//    heading allowance chi, learnt from the cross-track offset c of the bow,
+//      chi_dot = -c / (T_d^2 u_ref),   |chi| <= drift_max,
+//    and steers psi_track + crab + chi. With the heading following, the offset then obeys
+//    c_dot = u_ref chi + ..., so the integral's own frequency is 1/T_d whatever the speed.
+//    It is learnt only on the approach at u_ref >= drift_min_speed (at a creep a heading
+//    moves the bow sideways too slowly to tell), and only while the heading is within
+//    drift_max of what is asked (no wind-up through a turn); below that speed it is kept.
+// 7. The heading loop when the tugs alone steer (no rudder inflow, item 4): the LQ gain is
+//    designed for a yaw moment delivered at once, but a tug's orders come at most every
+//    tug_interval, each moved only beyond its hysteresis, and the tug then takes time to
+//    deliver: a lag of the order of 30-60 s in a loop whose crossover (about 0.03 rad/s for
+//    the bundled tuning) needs it under 15 s. Measured on the bundled ballast approach, the
+//    full gain lets a heading swing of +-0.01 deg/s at a creep grow into the tug at full
+//    pull and a collision (1 kn of beam wind, Hs 0.1 m, 0.04 kn of current). Scaling the
+//    feedback part of the yaw demand (not the feed-forward of the loads) by tug_only_gain
+//    lowers the crossover by about sqrt(tug_only_gain) (inertia-dominated at a creep), to
+//    where the lag costs little phase. 0.3 (assumption, chosen from the measured weather
+//    window: 0.2-0.4 give the same limits within 15 %; 0.5 and 1 collide).
 // Pure functions over plain structs; decide() allocates nothing.
 #pragma once
 #include <array>
@@ -64,6 +89,11 @@
 namespace offrisk::engine {
 
 constexpr int kMaxTugs = 4;
+
+/// Largest heading allowance into the set: the current's crab (approach_phases.cpp) and the
+/// drift allowance (item 6) together [rad] (assumption: beyond 45 deg the hull bares its
+/// side to the flow and the crab no longer pays).
+constexpr double kMaxCrab = 45.0 * kDeg;
 
 /// Tuning of the mooring master. Defaults are assumptions (documented in the scenario
 /// file that sets them); the Bryson maxima are the errors and forces he accepts.
@@ -102,8 +132,12 @@ struct AutopilotParams {
   double kick_duration = 30.0;            ///< [s]
   double kick_interval = 1800.0;          ///< least time between kicks [s] (a kick is an A -> B -> A order)
   double kick_heading_error = 5.0 * kDeg; ///< a kick is given only for a heading error above this [rad]
-  double speed_kick_interval = 900.0;     ///< least time between kicks ahead for speed [s]
+  double speed_kick_interval = 600.0;     ///< least time between kicks ahead for speed [s]
   double speed_kick_max = 150.0;          ///< longest kick ahead for speed [s] (the shortest is kick_duration)
+  double drift_time = 600.0;              ///< time constant T_d of the drift allowance (item 6) [s]; 0: none
+  double drift_max = 15.0 * kDeg;         ///< largest drift allowance [rad]
+  double drift_min_speed = 0.1;           ///< below this speed asked for, the allowance is kept, not learnt [m/s]
+  double tug_only_gain = 0.3;             ///< fraction of the LQ's yaw gain used when the tugs alone steer (item 7) [-]
 };
 
 /// The precomputed controller: the LQ gain and the damping of the linear model.
@@ -136,6 +170,7 @@ struct AutopilotState {
   int kick_return = 0;                                ///< the telegraph step to return to after the kick
   bool kick_for_heading = false;                      ///< the kick in progress is for the heading (rudder hard over), not for speed
   double last_speed_kick = -1e9;                      ///< time of the last kick ahead for speed [s]
+  double drift_allowance = 0.0;                       ///< heading allowance learnt from the cross-track drift [rad]
 };
 
 /// Inputs of one decision.

@@ -44,6 +44,12 @@ enum class TugAttachment {
   kAlongside,      ///< at the ship's side, pushing (or pulling on a short line)
 };
 
+/// A tug on a towline from the ship's stern (a quarter chock or the centre lead aft): it
+/// pulls, within a sector about dead astern, and stays put while the ship yaws.
+constexpr bool on_towline(TugAttachment a) {
+  return a == TugAttachment::kStern || a == TugAttachment::kCentreLeadAft;
+}
+
 /// Propulsion of the tug (informative: the capability diagram carries its effect).
 enum class TugType { kAsd, kConventional, kVoith };
 

@@ -79,6 +79,7 @@ void read_approach(Section& root, eng::ApproachScenario& a) {
     a.abort_cross_track = s->optional_number("abort_cross_track_m", kNonNegative).value_or(0.0);
     a.abort_corridor = s->optional_number("abort_corridor_deg", Range{0.0, 60.0, true, true}).value_or(0.0) * eng::kDeg;
     a.abort_after = s->optional_number("abort_after_s", kNonNegative).value_or(0.0);
+    a.abort_missed_by = s->optional_number("abort_missed_by_m", kNonNegative).value_or(0.0);
     s->forbid("depart_distance_m", "only for kind = \"departure\"");
     s->forbid("depart_speed_knots", "only for kind = \"departure\"");
   } else {
@@ -86,7 +87,7 @@ void read_approach(Section& root, eng::ApproachScenario& a) {
     a.depart_speed = s->number("depart_speed_knots", kPositive).value_or(1.0) * eng::kKnot;
     for (const char* k : {"start_distance_m", "start_speed_knots", "speed_distance_m", "speed_knots",
                           "tug_fast_distance_m", "connect_tolerance_m", "connect_speed_knots", "connect_max_tension_kN", "hold_duration_s",
-                          "abort_cross_track_m", "abort_corridor_deg", "abort_after_s"}) {
+                          "abort_cross_track_m", "abort_corridor_deg", "abort_after_s", "abort_missed_by_m"}) {
       s->forbid(k, "only for kind = \"approach\"");
     }
   }
@@ -176,6 +177,10 @@ void read_autopilot(Section& root, eng::AutopilotParams& p) {
   set("kick_heading_error_deg", p.kick_heading_error, eng::kDeg);
   set("speed_kick_interval_s", p.speed_kick_interval, 1.0);
   set("speed_kick_max_s", p.speed_kick_max, 1.0);
+  if (const auto v = s->optional_number("drift_allowance_time_s", kNonNegative)) p.drift_time = *v;
+  set("drift_allowance_max_deg", p.drift_max, eng::kDeg);
+  set("drift_allowance_min_speed_knots", p.drift_min_speed, eng::kKnot);
+  if (const auto v = s->optional_number("tug_only_gain_fraction", Range{0.0, 1.0, false, true})) p.tug_only_gain = *v;
   s->finish();
 }
 

@@ -47,27 +47,31 @@ TEST_SUITE("engine/approach") {
     CHECK(o.min_distance == 0.0);
   }
 
-  TEST_CASE("with a beam current and wind setting to port the stern tug pulls astern and to port") {
+  TEST_CASE("with a beam current and wind setting to port the master crabs into them and the stern tug pulls astern") {
     const auto sc = bundled_case("beam_current_wind");
     std::vector<TraceSample> trace;
     const Outcome o = simulate_approach(sc.model, sc.run, &trace);
     INFO("status " << status_name(o.status) << ": " << o.reason);
-    // over the approach until it is called off the tug works hard, astern and to port
-    // (astern nearly always; to port on average: when the crab into the current overshoots,
-    // the tug is sent to the starboard quarter for a while to check the swing)
-    int pulling = 0, astern = 0;
-    double lateral = 0.0;
+    // over the approach until it is called off: the heading is laid off to starboard, into
+    // the set (the current's crab and the drift allowance), and the tug works hard astern
+    // (nearly always astern of the ship; to which quarter depends on how the crab swings:
+    // it checks the swing from either side)
+    const double track = wrap_pi(sc.model.facility.heading + sc.model.scenario.track_angle_f);
+    int pulling = 0, astern = 0, samples = 0;
+    double heading_off = 0.0;
     for (const TraceSample& t : trace) {
       if (t.distance_to_go < 1000.0 || (o.abort_time && t.t >= *o.abort_time)) break;
+      ++samples;
+      heading_off += wrap_pi(t.psi - track);
       if (t.tug_force[0] < 0.1 * sc.model.tugs[0].bollard_pull) continue;
       ++pulling;
       if (std::cos(t.tug_direction[0]) < 0.0) ++astern;
-      lateral += t.tug_force[0] * std::sin(t.tug_direction[0]);
     }
     REQUIRE(pulling > 20);
     CHECK(astern >= 0.9 * pulling);
-    CHECK(lateral / pulling < 0.0);
+    CHECK(heading_off / samples > 10.0 * kDeg);  // into the set from starboard
     CHECK(o.tug_max_fraction[0] > 0.5);
+    CHECK(o.status == RunStatus::kAbortedClear);  // beyond what the actuators hold: called off, clear
     CHECK(o.end_time <= sc.model.scenario.max_duration + sc.model.scenario.dt);
   }
 

@@ -245,8 +245,8 @@ TEST_SUITE("tools/hardening: validate, then fail after creating a store") {
       std::string from, to, message;
     };
     const std::vector<Bad> bad = {
-        {"type = \"blackout\"", "type = \"engine\"", "failure[1].type: listed twice (got \"engine\", also failure[0]"},
-        {"from_deg = [335.0, 35.0]\nspeed_knots = [25.0, 25.0]", "from_deg = [335.0, 335.0]\nspeed_knots = [25.0, 25.0]",
+        {"type = \"human\"", "type = \"engine\"", "failure[1].type: listed twice (got \"engine\", also failure[0]"},
+        {"from_deg = [335.0, 35.0]\nspeed_knots = [5.0, 5.0]", "from_deg = [335.0, 335.0]\nspeed_knots = [5.0, 5.0]",
          "climate.wind.from_deg[1]: the same sector as climate.wind.from_deg[0]"},
         {"from_deg = [305.0, 5.0]", "from_deg = [305.0, -55.0]", "climate.waves.from_deg[1]: the same sector"},
         {"at_distance_m = [500.0, 150.0]", "at_distance_m = [500.0, 500.0]",

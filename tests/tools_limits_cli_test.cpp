@@ -150,4 +150,39 @@ TEST_SUITE("tools/limits") {
     // every job has its static capability limit, stored with how its search ended
     CHECK(count(first.out, "\"capability_limit\": {\"search_result\": ") == 2);
   }
+
+  TEST_CASE("in wind or waves alone the approach connects wherever the static capability holds, and beyond is called off clear") {
+    // issue 12: the simulated limit at least the static capability limit (every actuator at
+    // <= 60 %), in six directions on both sides; the first failing run above it ends
+    // called off and clear, not in a near miss or a collision. Current alone is not
+    // checked: at a creep the mooring master reaches 0.3-0.7 of its capability (noted in
+    // docs and the closing note of issue 12).
+    for (const char* component : {"wind", "waves"}) {
+      CAPTURE(component);
+      const TempFile store(std::string("alone_").append(component).c_str());
+      const auto r = run_offrisk("limits " + source_path(std::string("tests/data/limits_alone_") + component + ".toml") +
+                                 " --threads 2 --db " + store.path);
+      REQUIRE(r.status == 0);
+      db::Database db(store.path, db::OpenMode::kReadOnly);
+      int jobs = 0;
+      std::vector<std::string> names;
+      db::read_table(
+          db, "limit_result", [&](const std::vector<std::string>& columns) { names = columns; },
+          [&](const std::vector<db::SqlValue>& row) {
+            const auto at = [&](const char* name) -> const db::SqlValue& {
+              for (std::size_t i = 0; i < names.size(); ++i)
+                if (names[i] == name) return row[i];
+              FAIL("no column " << name);
+              return row[0];
+            };
+            ++jobs;
+            CAPTURE(std::get<double>(at("direction_deg")));
+            REQUIRE(std::get<std::string>(at("capability_search_result")) == "limit_found");
+            CHECK(std::get<double>(at("limit_magnitude")) >= std::get<double>(at("capability_limit_magnitude")));
+            REQUIRE(std::holds_alternative<std::string>(at("fail_status")));
+            CHECK(std::get<std::string>(at("fail_status")) == "aborted_clear");
+          });
+      CHECK(jobs == 6);
+    }
+  }
 }
