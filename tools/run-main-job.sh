@@ -32,7 +32,10 @@ echo "== the default campaign: the critical directions at the threshold of that 
 echo "== the risk numbers of the default campaign, from the store alone"
 "$offrisk" query build/default-campaign.db
 "$offrisk" report build/default-campaign.db --html build/default-campaign.html
-echo "== the departure campaign, and P per offloading (approach + departure)"
+echo "== the departure at the threshold of its window (written by offrisk limits --write-campaign --operation departure), and P per offloading (approach + departure)"
+"$offrisk" run scenarios/campaigns/departure_threshold.toml --db build/departure-threshold.db
+"$offrisk" query build/default-campaign.db build/departure-threshold.db
+echo "== the departure campaign at the sector magnitudes (25 kn, Hs 2.5 m, 1 kn from six directions)"
 "$offrisk" run scenarios/campaigns/departure.toml --db build/departure-campaign.db
 "$offrisk" query build/default-campaign.db build/departure-campaign.db
 echo "== the sector campaign (216 environments at 25 kn, Hs 2.5 m, 1 kn x 7 failures x 2 positions): build/sector-campaign.db"
