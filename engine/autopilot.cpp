@@ -264,7 +264,8 @@ int engine_want(const AutopilotParams& p, const AutopilotInput& in, const Bridge
   }
   const int up = s.telegraph < kTelegraphSteps - 1 ? 1 : 0;
   const int down = s.telegraph > 0 ? -1 : 0;
-  const auto [lo, hi] = stern_tug_band(p, in);
+  const Band tug_band = stern_tug_band(p, in);
+  const double lo = tug_band.lo, hi = tug_band.hi;  // (plain names: a lambda may not capture a structured binding in C++17)
   if (hi > lo) {
     // the stern tug keeps the speed: the engine moves only when its pull leaves the band,
     // and only to a step that brings it nearer the band

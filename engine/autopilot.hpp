@@ -134,9 +134,9 @@ struct AutopilotParams {
   double kick_heading_error = 5.0 * kDeg; ///< a kick is given only for a heading error above this [rad]
   double speed_kick_interval = 600.0;     ///< least time between kicks ahead for speed [s]
   double speed_kick_max = 150.0;          ///< longest kick ahead for speed [s] (the shortest is kick_duration)
-  double drift_time = 600.0;              ///< time constant T_d of the drift allowance (item 6) [s]; 0: none
+  double drift_time = 400.0;              ///< time constant T_d of the drift allowance (item 6) [s]; 0: none
   double drift_max = 15.0 * kDeg;         ///< largest drift allowance [rad]
-  double drift_min_speed = 0.1;           ///< below this speed asked for, the allowance is kept, not learnt [m/s]
+  double drift_min_speed = 0.05;          ///< below this speed asked for, the allowance is kept, not learnt [m/s]
   double tug_only_gain = 0.3;             ///< fraction of the LQ's yaw gain used when the tugs alone steer (item 7) [-]
 };
 
