@@ -1,7 +1,7 @@
 # offrisk_db: the SQLite store — the one schema definition with its migrations, RAII
 # wrappers of the prepared-statement lifecycle, the batched writer and the readers (the
 # risk table for the query, whole tables for exports, the report's rows, refinement trees
-# and rounds) (campaign.md §4, style.md §3.7). SQLite and fmt stay private: the headers
+# and rounds) (docs/store.md §4). SQLite and fmt stay private: the headers
 # expose neither. It stores risk/ types and knows no physics.
 add_library(offrisk_db database.cpp key_index.cpp limits_store.cpp refinement.cpp report_reader.cpp risk_reader.cpp schema.cpp store.cpp
             table_reader.cpp)

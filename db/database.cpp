@@ -12,7 +12,7 @@ namespace offrisk::db {
 
 namespace {
 
-// "<errmsg> -- in: <context>", the one format of every DbError (style.md §3.6).
+// "<errmsg> -- in: <context>", the one format of every DbError (docs/architecture.md §6).
 std::string error_text(sqlite3* db, std::string_view context) {
   const char* msg = db != nullptr ? sqlite3_errmsg(db) : "out of memory";
   return fmt::format("{} -- in: {}", msg, context);

@@ -1,8 +1,8 @@
-// RAII wrappers of the SQLite C API used by the store (style.md §3.7): a connection
+// RAII wrappers of the SQLite C API used by the store (docs/store.md §4): a connection
 // (Database), a prepared statement (Statement) following SQLite's
 // prepare -> bind -> step -> reset -> finalize lifecycle, and a write transaction
 // (Transaction). Every failure throws DbError carrying SQLite's message and the SQL text
-// or the file path (style.md §3.6).
+// or the file path (docs/architecture.md §6).
 //
 // Threading: one Database per thread. Connections are opened with SQLITE_OPEN_NOMUTEX
 // (SQLite's multi-thread mode): a connection, and its statements and transactions, must

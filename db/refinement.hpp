@@ -1,4 +1,4 @@
-// Readers and writers of the store for refinement rounds (campaign.md §6, schema v2):
+// Readers and writers of the store for refinement rounds (docs/store.md §6, schema v2):
 // the refinement tree (cells with their boxes,
 // position trees, every Case with its status) as risk::RefineTable, a round's proposal,
 // and the `round` table as risk::RoundRecord (P by round, for query and the report).

@@ -1,4 +1,4 @@
-// Readers for `offrisk report` (campaign.md §7): the campaign row, its input files
+// Readers for `offrisk report` (docs/store.md §7): the campaign row, its input files
 // verbatim, the refinement rounds, and the Cases that ended in a collision or a near miss,
 // each with the probabilities of its cell, failure and position. Plain structs out; the
 // SQL stays here. The risk numbers themselves come from the risk reader and risk::evaluate.

@@ -1,13 +1,13 @@
 // The reader of the risk query: a store's probability tables, Cases and outcomes into a
 // risk::RiskTable (risk/query.hpp), so that risk::evaluate() answers from the store alone
-// (campaign.md §5). The probabilities come from the store's own tables (environment_cell,
+// (docs/store.md §5). The probabilities come from the store's own tables (environment_cell,
 // failure_type, failure_position) every time: an UPDATE of those tables changes the next
 // answer.
 //
 // What is read, per campaign:
 //   - campaign.approaches_per_year;
 //   - every environment_cell, in cell_id order, with leaf = "no cell has it as its
-//     parent_cell_id" (the cells of P are the leaves, campaign.md §6);
+//     parent_cell_id" (the cells of P are the leaves, docs/store.md §6);
 //   - the failure types in the order they were stored (rowid), with their positions in
 //     position_index order (a gap in the indices is a position of probability 0 at NaN m);
 //   - every run_case in the order it was stored (rowid), with its outcome (matched by

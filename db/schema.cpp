@@ -1,4 +1,4 @@
-// THE only definition of the store's schema (style.md §3.7): the migrations, in order.
+// THE only definition of the store's schema (docs/store.md §4): the migrations, in order.
 //
 // Append-only. A migration that has been released is never edited; change the schema
 // with a new entry at the end of kMigrations, and describe it in db/README.md.
@@ -208,7 +208,7 @@ CREATE TABLE round (
 ) STRICT;
 )sql";
 
-// Version 2: the geometry of refinement (campaign.md §6). Each cell carries the box it
+// Version 2: the geometry of refinement (docs/store.md §6). Each cell carries the box it
 // stands for (the interval of every axis around the values run) and the axis its parent
 // was bisected along; failure positions form a tree per failure (parent, round, the
 // interval of distance to go each stands for), so a cell can refine its positions alone;

@@ -1,4 +1,4 @@
-// The store's schema and its forward migrations (campaign.md §4, style.md §3.7).
+// The store's schema and its forward migrations (docs/store.md §4).
 //
 // db/schema.cpp holds THE only definition of the schema: an append-only list of
 // migrations {version, summary, sql}, versions 1, 2, 3, ... in order. The version a file is

@@ -1,7 +1,7 @@
-// Writers and readers of the store (campaign.md §3, §4): plain structs in, plain structs
+// Writers and readers of the store (docs/store.md §3, §4): plain structs in, plain structs
 // out; the SQL stays in db/. The tables and their columns are defined in db/schema.cpp and
 // documented for users in db/README.md; the structs below map 1:1 onto their rows, so
-// their fields carry the columns' unit suffixes (style.md §3.3).
+// their fields carry the columns' unit suffixes (docs/architecture.md §4).
 //
 // Every writer runs in one transaction of its own (BEGIN IMMEDIATE ... COMMIT): it stores
 // all of its rows or, when it throws, none of them. Each throws DbError on any SQLite

@@ -1,7 +1,7 @@
 // One fast-time approach (or departure) of the offtake tanker to a facility: the scenario
 // drives the LQ mooring master (autopilot.hpp), whose orders move the engine, the rudder
 // and the tugs; the run ends connected (after the hold), clear, against the facility's
-// domain or outline, diverged or timed out (physics.md §4, §5, §7).
+// domain or outline, diverged or timed out (docs/physics.md §4, §5, §7).
 //
 // Geometry. The track is a straight line in the facility frame f through the connection
 // point, sailed in direction track_angle_f (0 = parallel to the facility's heading, i.e.
@@ -71,7 +71,7 @@
 namespace offrisk::engine {
 
 enum class RunStatus : std::uint8_t { kConnected, kAbortedClear, kNearMiss, kCollision, kDiverged, kTimeout };
-/// The status names of physics.md §7 ("connected", "aborted_clear", ...).
+/// The status names of docs/physics.md §7 ("connected", "aborted_clear", ...).
 const char* status_name(RunStatus s) noexcept;
 
 enum class ScenarioKind { kApproach, kDeparture };
@@ -140,7 +140,7 @@ struct Impact {
   double energy = 0.0;               ///< ½ (m + a) v_n² [J]
 };
 
-/// The result of one run (physics.md §7).
+/// The result of one run (docs/physics.md §7).
 struct Outcome {
   RunStatus status = RunStatus::kTimeout;
   const char* reason = "";           ///< why the run ended, one static sentence

@@ -1,5 +1,5 @@
 // The mooring master: an LQ autopilot that turns track and speed errors into discrete,
-// human-like orders for the engine, the rudder and the tugs (physics.md §4; van Doorn &
+// human-like orders for the engine, the rudder and the tugs (docs/physics.md §4; van Doorn &
 // Buchner, MARIN, Fig. 10).
 //
 // 1. Errors in the track frame (along, across, heading, surge speed, sway, yaw rate):

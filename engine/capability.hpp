@@ -1,4 +1,4 @@
-// Static capability of the tanker at rest (physics.md §4 "Static capability"): can the
+// Static capability of the tanker at rest (docs/physics.md §4 "Static capability"): can the
 // engine, the rudder in the propeller's slipstream and the tugs balance the environmental
 // force AND yaw moment with every actuator within a utilisation limit? The question of a
 // DP capability plot (DNV-ST-0111, "Assessment of station keeping capability of dynamic

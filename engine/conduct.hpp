@@ -1,7 +1,7 @@
 // How the mooring master handled the ship: the figures a mooring master, tug master or
 // offloading engineer reads off a trace to judge whether the orders were those of a
-// competent crew (issue "a steady mooring master"; physics.md §4 "What makes the orders
-// human").
+// competent crew (issue "a steady mooring master"; docs/physics.md §4 "Orders as a human
+// gives them", "Conduct").
 //
 // Counted from the orders at every time step (not from the decimated trace, which could
 // miss an order given and taken back between two samples), over the manoeuvre proper: an

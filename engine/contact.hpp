@@ -1,6 +1,6 @@
 // Continuous collision detection between the tanker and a fixed obstacle (the facility's
 // outline or its domain), and the impact velocity and energy at the first contact
-// (physics.md §5, reference-data.md "Collision energy").
+// (docs/physics.md §5, docs/physics.md §8 "Collision energy").
 //
 // Motion over one step. The tanker's outline body_b (frame b, origin at midship) moves
 // from pose (p0, ψ0) to (p1, ψ1); in between the pose is interpolated linearly in
@@ -26,7 +26,7 @@
 // Cost per step: one test when far; near the obstacle a few O(N M) distance evaluations
 // plus ~20 overlap tests when a contact is found.
 //
-// Impact (DNV-RP-C204 (2010) §3; reference-data.md): the velocity of the tanker's material
+// Impact (DNV-RP-C204 (2010) §3; docs/physics.md §8): the velocity of the tanker's material
 // point at the contact, v_P = v_mid + ω × (P − p_mid), its component v_n along −n into
 // the obstacle (n the unit normal OUT of the obstacle), and the energy to be absorbed
 //     E = ½ (m + a m) v_n²,  a = 0.4 sideways, 0.1 bow or stern (added-mass factor).

@@ -1,5 +1,5 @@
 // The facility the tanker approaches: a spread-moored FPSO, a turret-moored FPSO or a
-// CALM buoy (physics.md §5). Its outline is a polygon; its DOMAIN is the outline offset
+// CALM buoy (docs/physics.md §5). Its outline is a polygon; its DOMAIN is the outline offset
 // outward by a margin of about one tanker beam (geometry.hpp offset_convex_hull):
 // penetration of the domain is a near miss, of the outline a collision.
 //

@@ -1,5 +1,5 @@
 // Failures and emergencies: what stops working during an approach, from when, and how
-// the environment can turn (physics.md §6; the seven of van Doorn & Buchner, MARIN).
+// the environment can turn (docs/physics.md §6; the seven of van Doorn & Buchner, MARIN).
 //
 // A failure is injected at a position (distance of the bow to the connection point: on an
 // approach when d <= at_distance, on a departure when the bow has backed away to

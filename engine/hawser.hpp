@@ -1,6 +1,6 @@
 // The mooring hawser of tandem offloading: a nylon rope between the facility's hawser point
 // (stern chock of an FPSO, or a CALM buoy's hawser arm) and the tanker's bow chock
-// (physics.md §5). Peak hawser tension is an outcome of a run.
+// (docs/physics.md §5). Peak hawser tension is an outcome of a run.
 //
 // Model (quasi-static, no rope dynamics; the rope's weight and catenary are neglected):
 //   d = |p_F − p_C|                        distance between the chocks, in n [m]

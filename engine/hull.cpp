@@ -106,7 +106,7 @@ double high_speed_weight(const LowSpeedBlend& b, double length, const RelativeFl
 }
 
 double hoerner_cross_flow_cd(double b2t) noexcept {
-  // Leite et al. (1998) digitisation of Hoerner's curve, as listed in reference-data.md
+  // Leite et al. (1998) digitisation of Hoerner's curve, as listed in docs/physics.md §8
   static const Table1d kHoerner{
       {0.01, 0.18, 0.35, 0.45, 0.47, 0.49, 0.56, 0.65, 0.83, 0.99, 1.31, 1.64, 1.86, 2.31,
        2.60, 3.01, 3.45, 3.74, 4.00},

@@ -1,7 +1,7 @@
 // Hull hydrodynamic forces for all drift angles and speeds, in the body frame b at midship.
 //
 // Two high-speed families, fitted for small drift at ahead speed, are blended into one
-// low-speed model valid for every drift angle and at rest (physics.md §1):
+// low-speed model valid for every drift angle and at rest (docs/physics.md §1):
 //
 //  * MMG standard method, Yasukawa & Yoshimura (2015), J Mar Sci Technol 20:37-52, eq. (8)-(10):
 //      X_H = ½ρ L d U² (-R'_0 + X'_vv v'² + X'_vr v'r' + X'_rr r'² + X'_vvvv v'^4)

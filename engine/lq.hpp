@@ -1,4 +1,4 @@
-// Linear-quadratic (LQ) design for the autopilot that plays the mooring master (physics.md §4):
+// Linear-quadratic (LQ) design for the autopilot that plays the mooring master (docs/physics.md §4):
 // the continuous algebraic Riccati equation (CARE), Bryson's weights, and the linear
 // low-speed model of the tanker about its reference track and speed.
 //

@@ -1,4 +1,4 @@
-// Propeller thrust in four quadrants and the engine that turns it (physics.md §1).
+// Propeller thrust in four quadrants and the engine that turns it (docs/physics.md §1).
 //
 // Propeller (MMG, Yasukawa & Yoshimura 2015 eq. (11)-(13)): T = ρ n² D⁴ K_T(J_P),
 // J_P = u_P / (n D), u_P = u (1 - w_P), K_T = k0 + k1 J + k2 J², X_P = (1 - t_P) T, with the

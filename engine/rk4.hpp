@@ -1,4 +1,4 @@
-// Classical fourth-order Runge-Kutta step, generic and inline (style.md §3.4).
+// Classical fourth-order Runge-Kutta step, generic and inline (docs/architecture.md §3).
 #pragma once
 
 namespace offrisk::engine {

@@ -9,7 +9,7 @@
 //   u_R = ε sgn(S) sqrt|S|,  S = η u_s|u_s| + (1 - η) u_P|u_P|
 // which equals the paper's u_R = ε u_P sqrt(η{1 + κ(sqrt(1 + 8K_T/(πJ²)) - 1)}² + 1 - η)
 // for u_P > 0, T > 0, and vanishes when both the ship and the propeller are stopped: an
-// approach with the engine stopped has little steering (physics.md §1).
+// approach with the engine stopped has little steering (docs/physics.md §1).
 // Sign: positive δ turns the ship to starboard (r > 0). Flow from astern (u_R < 0)
 // reverses the force through atan2 (assumption: same lift slope).
 #pragma once

@@ -1,6 +1,6 @@
 // Tugs made fast to the tanker: where they pull or push, how much force they can give
 // (a capability diagram), and how the delivered force follows the mooring master's orders
-// (physics.md §3, §6 "tug failure").
+// (docs/physics.md §3, §6 "tug failure").
 //
 // Model of one tug, advanced once per time step by advance_tug():
 //   available    F_a = BP · c(U, |θ|, Hs)                  capability diagram c, bollard pull BP
@@ -122,7 +122,7 @@ double tug_available_force(const Tug& tug, double direction_b, double speed_thro
 TugState advance_tug(const Tug& tug, const TugState& s, const TugOrder& o,
                      double speed_through_water, double hs, double dt) noexcept;
 
-/// Marks the tug as failed: F = 0 now and for the rest of the run (physics.md §6).
+/// Marks the tug as failed: F = 0 now and for the rest of the run (docs/physics.md §6).
 void fail_tug(TugState& s) noexcept;
 
 /// Load of the tug on the ship [X N, Y N, N N m] in b about midship, from s.force at

@@ -1,7 +1,7 @@
 // Unit conversions and physical constants, the only place they are defined.
 // Inside the program everything is SI (m, s, kg, N, N m, rad); degrees, knots and
 // tonnes exist only at the user boundary (scenario files, CLI flags, reports) and are
-// converted once with these constants (style.md §3.3).
+// converted once with these constants (docs/architecture.md §4).
 #pragma once
 #include <cmath>
 
@@ -15,8 +15,8 @@ constexpr double kTonneForce = 1000.0 * kGravity;  ///< N per tonne-force (bolla
 constexpr double kKiloNewton = 1000.0;       ///< N per kN
 constexpr double kRpm = 1.0 / 60.0;         ///< rev/s per rev/min
 
-constexpr double kRhoSeaWater = 1025.0;  ///< [kg/m^3], physics.md §2 default
-constexpr double kRhoAir = 1.225;        ///< [kg/m^3], ISA sea level, physics.md §2 default
+constexpr double kRhoSeaWater = 1025.0;  ///< [kg/m^3], docs/physics.md §2 default
+constexpr double kRhoAir = 1.225;        ///< [kg/m^3], ISA sea level, docs/physics.md §2 default
 
 /// Speeds below this are treated as zero where a speed divides (MuJoCo's mjMINVAL idea):
 /// 1 mm/s is far below any manoeuvring speed and far above round-off.

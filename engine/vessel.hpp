@@ -1,5 +1,5 @@
 // One vessel in the horizontal plane: the model (read-only, shared by threads), its state,
-// the forces on it and the fixed-step integrator (physics.md §1-2).
+// the forces on it and the fixed-step integrator (docs/physics.md §1-2).
 //
 // Equations (Yasukawa & Yoshimura 2015 eq. (4), written in the velocity relative to the
 // water, which is exact for a uniform current, Fossen 2021 Property 10.1; a current that

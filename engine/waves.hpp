@@ -1,4 +1,4 @@
-// Mean second-order wave drift loads in irregular seas (physics.md §2).
+// Mean second-order wave drift loads in irregular seas (docs/physics.md §2).
 //
 //   X = ρ g Hs² L C_X(χ),  Y = ρ g Hs² L C_Y(χ),  N = ρ g Hs² L² C_N(χ)
 // with χ the direction the waves come FROM relative to the bow (0 = head seas, positive
@@ -6,7 +6,7 @@
 // waves from port (Y and N change sign). The coefficients are the spectrum-averaged drift
 // coefficients of the vessel for a reference peak period; the vessel file says where its
 // table came from. First-order (wave-frequency) motions are not modelled: they do not
-// decide a collision (physics.md §2). Slowly-varying drift is left for later.
+// decide a collision (docs/physics.md §2). Slowly-varying drift is left for later.
 #pragma once
 #include <Eigen/Core>
 

@@ -1,4 +1,4 @@
-// Wind loads on the above-water hull and superstructure (physics.md §2).
+// Wind loads on the above-water hull and superstructure (docs/physics.md §2).
 //
 // Relative wind: the air velocity seen from the ship, v_aw = v_wind - v_ship (ground
 // velocity of the ship), with γ the angle the apparent wind comes FROM, relative to the

@@ -1,4 +1,4 @@
-// Formatting of one approach run: the Outcome as text and as JSON (cli.md keys), and the
+// Formatting of one approach run: the Outcome as text and as JSON (docs/cli.md keys), and the
 // decimated trace as CSV with unit-carrying headers. Pure functions (fmt), no I/O.
 #pragma once
 #include <string>

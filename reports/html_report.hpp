@@ -1,4 +1,4 @@
-// The self-contained HTML report of a campaign (campaign.md §7, `offrisk report`): one file
+// The self-contained HTML report of a campaign (docs/store.md §7, `offrisk report`): one file
 // that works offline, with its charts drawn in the browser by Vega-Lite from specs written
 // here (the libraries inlined, reports/chart_libraries.hpp), and tables with units.
 //

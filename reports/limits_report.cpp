@@ -21,7 +21,7 @@ std::string limit_text(risk::SearchResult result, double limit) {
 }  // namespace
 
 std::string limits_table(const std::vector<risk::LimitRecord>& records) {
-  // units in the column names (style.md §3.3: knots spelled out); engine and tug columns are
+  // units in the column names (docs/architecture.md §4: knots spelled out); engine and tug columns are
   // fractions of full-ahead rpm and of bollard pull at the limit
   std::string out = fmt::format(
       "{:<9} {:<28} {:>7} {:>15} {:>15} {:>7} {:>10} {:>6} {:>5} {:>10}  {:<20} {:<13} {:>6} {:>7} {:>8} {:>4}\n",

@@ -1,5 +1,5 @@
 // Formatting of the risk numbers (risk/query.hpp) and of what-if sweeps (risk/what_if.hpp):
-// the terminal summary and the JSON of `offrisk query` (cli.md). Pure functions (fmt), no
+// the terminal summary and the JSON of `offrisk query` (docs/cli.md). Pure functions (fmt), no
 // I/O.
 #pragma once
 #include <string>

@@ -1,6 +1,6 @@
 // Formatting of trial and load results for the terminal, --json and --trace CSV.
 // Pure functions from engine result structs to text (fmt); no I/O. Keys and column
-// headers carry units (cli.md).
+// headers carry units (docs/cli.md).
 #pragma once
 #include <string>
 #include <vector>
@@ -10,7 +10,7 @@
 
 namespace offrisk::reports {
 
-/// JSON object of a turning trial (cli.md keys: advance_m, transfer_m, ...).
+/// JSON object of a turning trial (docs/cli.md keys: advance_m, transfer_m, ...).
 std::string turning_json(const engine::TurningResult& r, double length_m, double rudder_rad);
 std::string turning_text(const engine::TurningResult& r, double length_m, double rudder_rad);
 std::string zigzag_json(const engine::ZigzagResult& r, double delta_rad, double psi_rad, bool port_first);

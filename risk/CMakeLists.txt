@@ -1,4 +1,4 @@
-# offrisk_risk: the campaign layer, computation only (style.md §3.1): the run matrix and
+# offrisk_risk: the campaign layer, computation only (docs/architecture.md §3): the run matrix and
 # case keys, the TBB scheduler and the wire form of its results, the risk query over
 # tables in memory and its what-if overrides, refinement rounds (issues 5-7).
 add_library(offrisk_risk limits.cpp matrix.cpp offloading.cpp query.cpp refine.cpp refine_grid.cpp rounds.cpp scheduler.cpp threshold_campaign.cpp what_if.cpp wire.cpp)

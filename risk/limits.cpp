@@ -301,7 +301,7 @@ void run_limit_jobs(const scenarios::LimitStudy& study, const std::vector<LimitJ
     if (stop && stop()) return;
     const std::size_t n = std::min(block_size, indices.size() - first);
     block.assign(n, LimitJobResult{});
-    // one slot per job: no locks, fixed order (style.md §3.5)
+    // one slot per job: no locks, fixed order (docs/architecture.md §5)
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t i = r.begin(); i != r.end(); ++i) {
         const std::size_t j = indices[first + i];

@@ -37,7 +37,7 @@
 // only on the study and the job; jobs run in parallel on TBB into fixed slots and are handed
 // on in job order (run_limit_jobs), whatever the number of threads.
 //
-// Computation only: no files, no database (style.md §3.1).
+// Computation only: no files, no database (docs/architecture.md §3).
 #pragma once
 #include <cstddef>
 #include <cstdint>

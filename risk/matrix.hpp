@@ -1,9 +1,9 @@
-// The run matrix of a campaign (campaign.md §2): environment cells (wind x wave x current
+// The run matrix of a campaign (docs/store.md §2): environment cells (wind x wave x current
 // sectors, uncorrelated), and for each cell one reference run without a failure plus one
 // run per failure type and position. Each Case has a stable key, a hash of its canonical
 // physical inputs and the engine model version, so that a resumed or refined campaign
 // never runs a key twice and the same key always means the same result.
-// Computation only: no files, no database (style.md §3.1).
+// Computation only: no files, no database (docs/architecture.md §3).
 #pragma once
 #include <cstdint>
 #include <string>
@@ -20,7 +20,7 @@ namespace offrisk::risk {
 constexpr const char* kEngineModelVersion = "offrisk-engine/4";
 
 /// One environment cell: one sector of each component and the product of their
-/// probabilities (uncorrelated components, campaign.md §2); or, for a campaign in the
+/// probabilities (uncorrelated components, docs/store.md §2); or, for a campaign in the
 /// joint form ([[climate.cell]]), its i-th cell with the sector indices i, i, i, so that
 /// the store, resume, refinement and query see the same identity scheme.
 struct EnvironmentCell {

@@ -1,4 +1,4 @@
-// The risk numbers of a campaign from its stored outcomes alone (campaign.md §5): no ship
+// The risk numbers of a campaign from its stored outcomes alone (docs/store.md §5): no ship
 // is re-run to answer a probability question. Computation only: the tables arrive in
 // memory (db/ reads them from a store, a test builds them by hand).
 //

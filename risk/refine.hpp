@@ -1,4 +1,4 @@
-// Refinement rounds (campaign.md §6): more Cases only where the outcome changes between
+// Refinement rounds (docs/store.md §6): more Cases only where the outcome changes between
 // neighbours, with probability bookkeeping that stays exact. Computation only: the table
 // arrives in memory (db/ reads it from a store, a test builds it by hand).
 //

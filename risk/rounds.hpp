@@ -1,11 +1,11 @@
-// P by refinement round (campaign.md §6): what each round added and the P it gave, as the
+// P by refinement round (docs/store.md §6): what each round added and the P it gave, as the
 // store's `round` table holds it, for `offrisk query`, the report and `offrisk refine`.
 // Computation only.
 //
 // The relative change of round r is |P_r − P_{r−1}| / P_r: 0 when both are 0, +∞ when only
 // P_r is 0, and absent for round 1 or when either P is not known.
 //
-// Convergence (the stop rule of campaign.md §6) asks the relative change to stay below the
+// Convergence (the stop rule of docs/store.md §6) asks the relative change to stay below the
 // tolerance for `consecutive` refinement rounds in a row (2 by default): one bisection
 // round can move P by nothing by chance (both children of every split cell keep their
 // parent's outcome when the change lies in the outer quarters), and a single quiet round

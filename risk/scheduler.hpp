@@ -1,4 +1,4 @@
-// The campaign scheduler (campaign.md §3): TBB tasks, one Case each, over read-only shared
+// The campaign scheduler (docs/store.md §3): TBB tasks, one Case each, over read-only shared
 // model data; the results of each block go, in matrix order, to a sink on the calling
 // thread (the single writer). Deterministic by construction: a Case's Outcome depends only
 // on the Case (the engine is pure), results fill fixed slots, and blocks are handed on in

@@ -24,7 +24,7 @@
 // template campaign's, the scenario path made relative to the written file's folder.
 // The text is a pure function of its inputs: no date, no absolute path unless one was
 // given, numbers with 12 significant digits.
-// Computation only: the caller writes the text (style.md §3.1).
+// Computation only: the caller writes the text (docs/architecture.md §3).
 #pragma once
 #include <filesystem>
 #include <string>

@@ -1,4 +1,4 @@
-// What-if without a rerun (campaign.md §5): other assumed probabilities applied to a
+// What-if without a rerun (docs/store.md §8): other assumed probabilities applied to a
 // RiskTable read from a store, and sweeps of one assumption. Pure: text in, tables out;
 // errors are thrown as OverrideError, which the command line reports as a usage error
 // (exit status 2).

@@ -1,5 +1,5 @@
 // The wire form of Case results, for handing them between processes (MPI ranks,
-// campaign.md §3): a flat byte string written and read by the same program. Every field of
+// docs/store.md §3): a flat byte string written and read by the same program. Every field of
 // engine::Outcome and engine::TraceSample is copied exactly (doubles bit for bit, NaN and
 // -0.0 included), so a result that crossed the wire equals the one computed.
 // Layout: native byte order and sizes — all ranks of a job must run the same offrisk binary

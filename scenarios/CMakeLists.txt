@@ -1,5 +1,5 @@
 # offrisk_scenarios: input files (TOML) -> engine parameters, with validation that reports
-# every problem as file:line:col: key: message (style.md §3.1, §3.6; scenarios/README.md).
+# every problem as file:line:col: key: message (docs/architecture.md §3, §6; scenarios/README.md).
 add_library(offrisk_scenarios
   campaign_file.cpp
   error.cpp

@@ -25,7 +25,7 @@ const Range kPositive{0.0, toml_reader::kInf, false, false};
 const Range kNonNegative{0.0, toml_reader::kInf, true, false};
 const Range kProbability{0.0, 1.0, true, true};
 const Range kAngle{-360.0, 360.0, true, true};
-constexpr double kSumTolerance = 1e-9;  // campaign.md §1: sectors sum to 1 within 1e-9
+constexpr double kSumTolerance = 1e-9;  // docs/store.md §1: sectors sum to 1 within 1e-9
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -1,7 +1,7 @@
 // Reading a campaign file (TOML): the base scenario, the climate's sectors with their
 // probabilities, the failures with their probabilities and positions, the failure-model
 // parameters, the simulation settings and the number of approaches a year
-// (campaign.md §1-2). The format is specified key by key in scenarios/README.md
+// (docs/store.md §1-2). The format is specified key by key in scenarios/README.md
 // ("Campaign files"); the bundled default is scenarios/campaigns/default.toml.
 //
 // The climate comes in one of two forms (never both):

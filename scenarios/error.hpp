@@ -7,7 +7,7 @@
 // read at all, so there is no position), and key is the dotted path of the offending key,
 // e.g. `rudder.area_m2` or `wave_drift.C_X[3]`. When no key applies (a TOML syntax error,
 // an unreadable file) the `key: ` part is left out. Loaders collect every problem of a
-// file first and then throw one InputError (style.md §3.6: validate once, report all).
+// file first and then throw one InputError (docs/architecture.md §6: validate once, report all).
 #pragma once
 #include <stdexcept>
 #include <string>

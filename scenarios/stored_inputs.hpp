@@ -1,4 +1,4 @@
-// The input files a store keeps verbatim (table `input_file`, campaign.md §4), read back
+// The input files a store keeps verbatim (table `input_file`, docs/store.md §4), read back
 // without the files on disk: what each one is, and which of them the campaign's scenario
 // names as its vessel, facility or hawser. For `offrisk report`, which draws the facility
 // and names the vessel from the store alone.

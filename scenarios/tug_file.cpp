@@ -22,7 +22,7 @@ constexpr std::array<eng::TugAttachment, kTugAttachments> kAttachments{
     eng::TugAttachment::kAlongside};
 
 /// Fraction of bollard pull: >= 0; at most 4, well above the largest published escort
-/// steering pull (2.35 × BP, reference-data.md), so that a percentage typed by mistake
+/// steering pull (2.35 × BP, docs/physics.md §8), so that a percentage typed by mistake
 /// (100 for 1.0) is caught.
 constexpr Range kFractionOfBollardPull{0.0, 4.0, true, true};
 

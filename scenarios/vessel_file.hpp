@@ -1,7 +1,7 @@
 // Reading a vessel file (TOML) into the engine's read-only vessel model.
 //
 // The format is specified key by key in scenarios/README.md. In short: every key carries
-// its unit in its name (style.md §3.3: `_m`, `_m2`, `_deg`, `_knots`, `_rpm`, ...;
+// its unit in its name (docs/architecture.md §4: `_m`, `_m2`, `_deg`, `_knots`, `_rpm`, ...;
 // non-dimensional coefficients have none), the loader converts every value to SI once
 // (engine/units.hpp), and it is strict: an unknown key, a missing required key, a value of
 // the wrong type or out of range, or a badly formed table is a Problem with file, line,

@@ -1,5 +1,5 @@
 # The doctest suite: one executable per concern, every TEST_CASE visible to ctest
-# (doctest_discover_tests). Tests are silent and deterministic (style.md §3.8).
+# (doctest_discover_tests). Tests are silent and deterministic (docs/architecture.md §7).
 include(doctest)
 
 add_library(offrisk_test_main OBJECT test_main.cpp)

@@ -93,7 +93,7 @@ TEST_SUITE("engine/environment") {
     w.frontal_area = 818;
     w.lateral_area = 3225;
     w.length_oa = 330;
-    w.blendermann = {0.70, 0.90, 0.55, 0.40, 3.1, -10.0};  // loaded tanker, reference-data.md
+    w.blendermann = {0.70, 0.90, 0.55, 0.40, 3.1, -10.0};  // loaded tanker, docs/physics.md §8
     const double q = 0.5 * 1.225 * 15.0 * 15.0;
     const Eigen::Vector3d beam = wind_force(w, 1.225, 320, 0.5 * kPi, 15.0);
     CHECK(beam.y() == doctest::Approx(-0.70 * q * 3225));

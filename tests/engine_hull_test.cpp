@@ -58,7 +58,7 @@ TEST_SUITE("engine/hull") {
     CHECK(f.y() == doctest::Approx(-drag).epsilon(1e-12));
     CHECK(f.x() == doctest::Approx(0.0));
     CHECK(std::abs(f.z()) < 1e-6 * drag * v.length);  // symmetric strips: no moment
-    // Hoerner's curve at KVLCC2's B/2T = 1.39 (reference-data.md: C_D ~ 0.74)
+    // Hoerner's curve at KVLCC2's B/2T = 1.39 (docs/physics.md §8: C_D ~ 0.74)
     CHECK(v.crossflow.cd_lateral == doctest::Approx(0.74).epsilon(0.01));
   }
 

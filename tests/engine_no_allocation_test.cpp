@@ -1,4 +1,4 @@
-// The step loop allocates nothing (style.md §3.8 item 6): a counting global operator new
+// The step loop allocates nothing (docs/architecture.md §3): a counting global operator new
 // sees the same count before and after 1000 steps with wind, current and waves.
 // Its own executable, run single-threaded, so that no other thread allocates meanwhile.
 #include <doctest/doctest.h>

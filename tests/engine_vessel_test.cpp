@@ -39,7 +39,7 @@ TEST_SUITE("engine/vessel") {
       CHECK(s.x[kV] == doctest::Approx(0.0));
       CHECK(s.x[kY] == doctest::Approx(0.0));
     }
-    // the KVLCC2 model self-propels at about 11.85 rps at 1.179 m/s (reference-data.md)
+    // the KVLCC2 model self-propels at about 11.85 rps at 1.179 m/s (docs/physics.md §8)
     const Vessel m = bundled_vessel("kvlcc2_model");
     CHECK(self_propulsion_rps(m, 1.179) == doctest::Approx(11.85).epsilon(0.005));
   }
@@ -79,7 +79,7 @@ TEST_SUITE("engine/vessel") {
     const double e1 = std::abs(advance(1.0) - fine);
     const double e2 = std::abs(advance(0.5) - fine);
     const double e4 = std::abs(advance(0.25) - fine);
-    CHECK(e1 < 0.002 * fine);  // reference-data.md: results do not change between 0.05 s and 1 s
+    CHECK(e1 < 0.002 * fine);  // docs/physics.md §8: results do not change between 0.05 s and 1 s
     CHECK(e2 < e1);
     CHECK(e4 < e2);
   }

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The HTML report in a real browser (campaign.md §7): writes the hand-made store of
+# The HTML report in a real browser (docs/store.md §7): writes the hand-made store of
 # tests/report_store.hpp, runs `offrisk report` on it, opens the report in headless
 # Chromium and reads the DOM Chromium dumps once the page has settled.
 #

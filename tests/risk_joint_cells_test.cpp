@@ -32,19 +32,19 @@ bool contains(const std::string& s, const std::string& part) { return s.find(par
 TEST_SUITE("risk/joint cells") {
   TEST_CASE("the default campaign's case keys are those the sector-only matrix gave") {
     // taken with the sector-only matrix (main before [[climate.cell]] existed; re-taken for
-    // the engine model offrisk-engine/4 and for the campaign's move to
-    // west_africa_sectors.toml, since every key hashes the engine model and the input files'
-    // text): 3240 keys, the first and
-    // last, and FNV-1a over all their texts in matrix order. A change here without a new
+    // the engine model offrisk-engine/4, for the campaign's move to west_africa_sectors.toml
+    // and for the bundled files' comments pointing at docs/ instead of the design notes,
+    // since every key hashes the engine model and the input files' text): 3240 keys, the
+    // first and last, and FNV-1a over all their texts in matrix order. A change here without a new
     // engine model version or an edit of a bundled input means stores no longer resume.
     const auto c = scenarios::load_campaign(source_path("scenarios/campaigns/west_africa_sectors.toml"));
     const risk::Matrix m = risk::expand_matrix(c);
     std::uint64_t h = risk::kFnvOffset;
     for (const risk::RunCase& rc : m.cases) h = risk::fnv1a(h, risk::key_text(rc.key));
     REQUIRE(m.cases.size() == 3240);
-    CHECK(risk::key_text(m.cases.front().key) == "63b66c671f1a5893");
-    CHECK(risk::key_text(m.cases.back().key) == "49b4bb1107c2d7b3");
-    CHECK(risk::key_text(h) == "fad75a95eb325e5f");
+    CHECK(risk::key_text(m.cases.front().key) == "ce77019bc4b9bb39");
+    CHECK(risk::key_text(m.cases.back().key) == "f4428f30d8e62065");
+    CHECK(risk::key_text(h) == "c95ec2bc9fdb5885");
   }
 
   TEST_CASE("a campaign of joint cells has one environment cell per entry with its own probability") {

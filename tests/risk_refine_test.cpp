@@ -76,7 +76,7 @@ int run(RefineTable& t, const Oracle& collides) {
   return ran;
 }
 
-// P of campaign.md §5 over the Cases that enter it (a stand-in for risk::evaluate)
+// P of docs/store.md §5 over the Cases that enter it (a stand-in for risk::evaluate)
 double probability(const RefineTable& t) {
   double p = 0.0;
   for (const std::size_t i : risk::leaf_cases(t))

@@ -1,4 +1,4 @@
-// tools/: `offrisk run` on a small campaign (issue 5, "Must hold"; campaign.md §3-4):
+// tools/: `offrisk run` on a small campaign (issue 5, "Must hold"; docs/store.md §3-4):
 // 1 thread and 4 threads store bit-identical Outcomes; a run killed with kill -9 or
 // stopped with Ctrl-C part way and run again stores what an uninterrupted run stores, each
 // key once; the store opens read-only while a campaign writes to it, and is intact after a

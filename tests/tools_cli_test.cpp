@@ -1,4 +1,4 @@
-// tools/: the offrisk command's contract (cli.md): exit status 0 / 1 / 2, --help and
+// tools/: the offrisk command's contract (docs/cli.md): exit status 0 / 1 / 2, --help and
 // --version, JSON keys, and one-line `file:line:col: key: ...` messages for bad input.
 // Runs the built binary; its output goes to temporary files, so the test stays silent.
 #include <doctest/doctest.h>
@@ -104,7 +104,7 @@ TEST_SUITE("tools/cli") {
     CHECK(run_offrisk("trial turning --vessel " + source_path("scenarios/vessels/kvlcc2.toml") + " --dt-s -1").status == 2);
   }
 
-  TEST_CASE("a turning trial prints the cli.md keys as JSON") {
+  TEST_CASE("a turning trial prints the documented keys as JSON") {
     const Run r = run_offrisk("trial turning --vessel " + source_path("scenarios/vessels/kvlcc2.toml") + " --json --dt-s 1");
     CHECK(r.status == 0);
     for (const char* key : {"\"advance_m\"", "\"transfer_m\"", "\"tactical_diameter_m\"", "\"steady_diameter_m\"",
@@ -127,7 +127,7 @@ TEST_SUITE("tools/cli") {
     CHECK(contains(through.err, "--water-depth-m"));
   }
 
-  TEST_CASE("zig-zag, stopping and loads print their cli.md keys") {
+  TEST_CASE("zig-zag, stopping and loads print their documented keys") {
     const std::string kv = " --vessel " + source_path("scenarios/vessels/kvlcc2.toml");
     const Run z = run_offrisk("trial zigzag" + kv + " --angle-deg 10 --json --dt-s 1");
     CHECK(z.status == 0);
@@ -268,7 +268,7 @@ TEST_SUITE("tools/cli") {
     }
   }
 
-  TEST_CASE("sim of the drift onto the FPSO prints a collision with the cli.md keys as JSON") {
+  TEST_CASE("sim of the drift onto the FPSO prints a collision with the documented keys as JSON") {
     const Run r = run_offrisk("sim " + source_path("scenarios/cases/drift_into_fpso.toml") + " --json");
     CAPTURE(r.err);
     REQUIRE(r.status == 0);

@@ -1,5 +1,5 @@
 // tools/: `offrisk query` and `offrisk export` on a store built by hand (the paper campaign
-// of tests/paper_store.hpp): the cli.md keys, --set equal to editing the store, sweeps,
+// of tests/paper_store.hpp): the docs/cli.md keys, --set equal to editing the store, sweeps,
 // exit status 2 for bad input without creating files, and the CSV of every table. Runs
 // the built binary; its output goes to temporary files, so the test stays silent.
 #include <doctest/doctest.h>
@@ -55,7 +55,7 @@ TEST_SUITE("tools/query") {
     CHECK(run_offrisk("export").status == 2);
   }
 
-  TEST_CASE("query prints the cli.md keys as one JSON object with the paper's numbers") {
+  TEST_CASE("query prints the documented keys as one JSON object with the paper's numbers") {
     const PaperStoreFile s("cli_query_json");
     const Run r = run_offrisk("query " + s.file.path + " --json");
     REQUIRE(r.status == 0);

@@ -1,4 +1,4 @@
-// tools/: `offrisk refine` on a store written by `offrisk run` (cli.md, campaign.md §6): a
+// tools/: `offrisk refine` on a store written by `offrisk run` (docs/cli.md, docs/store.md §6): a
 // store of another engine model version is refused unless forced, a round adds and runs
 // only new keys, and a round left unfinished is finished by the next call. Runs the built
 // binary on tests/data/refine_campaign.toml (6 Cases of a fraction of a second); output goes

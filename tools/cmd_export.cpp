@@ -1,4 +1,4 @@
-// offrisk export STORE --dir D: every table of the store as D/<table>.csv (cli.md). The
+// offrisk export STORE --dir D: every table of the store as D/<table>.csv (docs/cli.md). The
 // header row is the table's column names, which carry the units (db/README.md); fields
 // follow RFC 4180 (reports/csv.hpp): doubles with 17 significant digits, NULL as an empty
 // field. D is created if needed; the store is opened read-only.

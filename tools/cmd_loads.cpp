@@ -1,4 +1,4 @@
-// offrisk loads: static wind, current and wave-drift loads on a vessel at rest (cli.md),
+// offrisk loads: static wind, current and wave-drift loads on a vessel at rest (docs/cli.md),
 // the figure engineers use to size tugs.
 #include <cmath>
 #include <cstdio>

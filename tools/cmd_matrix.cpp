@@ -1,4 +1,4 @@
-// offrisk matrix CAMPAIGN.toml [--json]: the run matrix without running it (cli.md), with
+// offrisk matrix CAMPAIGN.toml [--json]: the run matrix without running it (docs/cli.md), with
 // an estimate of the wall time from two timed runs of the first environment.
 #include <algorithm>
 #include <chrono>

@@ -4,7 +4,7 @@
 //   P per offloading (risk/offloading.hpp): which store is which is told from the kind of
 //   the scenario each store keeps (in either order); both of one kind is exit 2, and so
 //   are --set, --sweep and --campaign-id (a what-if names one campaign's probabilities).
-// The risk numbers from the store alone (cli.md, campaign.md §5): the store is opened
+// The risk numbers from the store alone (docs/cli.md, docs/store.md §5): the store is opened
 // read-only (a missing file is not created; a campaign may still be running into it), its
 // probability tables and outcomes are read into a risk::RiskTable, the what-if overrides
 // applied, and the numbers printed as text or one JSON object. Bad input (a missing file,

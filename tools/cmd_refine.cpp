@@ -1,5 +1,5 @@
 // offrisk refine STORE [--tolerance X] [--max-runs N] [--until-converged] [--threads N]
-// [--json]: refinement rounds (cli.md, campaign.md §6, risk/refine.hpp). The campaign is
+// [--json]: refinement rounds (docs/cli.md, docs/store.md §6, risk/refine.hpp). The campaign is
 // rebuilt from the input files the store holds; a round is proposed from the stored
 // outcomes, written (cells, positions, Cases, its `round` row) in one transaction, and
 // its Cases run in committed batches like `offrisk run`, so a killed refine resumes where

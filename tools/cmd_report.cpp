@@ -1,5 +1,5 @@
 // offrisk report STORE --html OUT.html [--case KEY] [--near-miss-counts yes|no]: the
-// self-contained HTML report of a campaign from its store alone (cli.md, campaign.md §7);
+// self-contained HTML report of a campaign from its store alone (docs/cli.md, docs/store.md §7);
 // of a store that holds only a weather-window study (offrisk limits --db), that study's
 // report (reports/limits_html.hpp).
 // Reads the store read-only: the risk numbers (db/risk_reader + risk::evaluate), the

@@ -1,5 +1,5 @@
 // offrisk run CAMPAIGN.toml --db F [--threads N]: run (or resume) a campaign into a store
-// (cli.md, campaign.md §3-4). The campaign is loaded and checked before the store is
+// (docs/cli.md, docs/store.md §3-4). The campaign is loaded and checked before the store is
 // touched, so a bad file creates no database. Results are committed one batch per
 // transaction; running again on the same store skips the stored keys. Ctrl-C finishes the
 // runs in flight, commits them and exits with status 3 (campaign incomplete). Under MPI

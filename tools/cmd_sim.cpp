@@ -1,4 +1,4 @@
-// offrisk sim SCENARIO.toml [--json] [--trace F.csv]: one fast-time run (cli.md).
+// offrisk sim SCENARIO.toml [--json] [--trace F.csv]: one fast-time run (docs/cli.md).
 #include <cmath>
 #include <cstdio>
 #include <memory>

@@ -1,4 +1,4 @@
-// offrisk trial turning|zigzag|stopping: the standard IMO manoeuvres (cli.md).
+// offrisk trial turning|zigzag|stopping: the standard IMO manoeuvres (docs/cli.md).
 #include <cmath>
 #include <cstdio>
 #include <memory>

@@ -1,5 +1,5 @@
 // offrisk validate FILE...: parse and check input files of any kind, print every problem
-// (cli.md). The kind of each file (vessel, tug, hawser, facility or scenario) is told from
+// (docs/cli.md). The kind of each file (vessel, tug, hawser, facility or scenario) is told from
 // the file itself (scenarios/file_kind.hpp); a scenario is checked with every file it
 // names. Exit status 2 when any file has a problem.
 #include <cstdio>

@@ -1,5 +1,5 @@
 // The offrisk subcommands: each cmd_<name>.cpp registers one subcommand on the CLI11 app
-// (style.md §3.10). tools/ holds no physics, SQL or formatting logic: it parses flags,
+// (docs/architecture.md §3). tools/ holds no physics, SQL or formatting logic: it parses flags,
 // calls the libraries and writes their output.
 #pragma once
 #include <stdexcept>

@@ -1,5 +1,5 @@
 // offrisk: the command line. Builds the CLI11 app, registers the subcommands, and maps
-// every failure to one line on stderr and an exit status (cli.md):
+// every failure to one line on stderr and an exit status (docs/cli.md):
 //   0 success, 1 runtime failure, 2 bad input or usage, 3 campaign incomplete (interrupted).
 #include <cstdio>
 #include <fstream>

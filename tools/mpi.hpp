@@ -1,4 +1,4 @@
-// offrisk run beyond one machine (campaign.md §3, issue 5): the same binary under MPI.
+// offrisk run beyond one machine (docs/store.md §3, issue 5): the same binary under MPI.
 // Optional at build time (OFFRISK_HAVE_MPI, on when CMake finds MPI); at run time MPI is
 // started only when the process was launched by an MPI launcher (mpirun, or srun with
 // PMIx/PMI), so a plain `offrisk ...` never touches MPI.

@@ -1,4 +1,4 @@
-// The campaign's run loop, shared by `offrisk run` and `offrisk refine` (campaign.md §3):
+// The campaign's run loop, shared by `offrisk run` and `offrisk refine` (docs/store.md §3):
 // Cases run on TBB in blocks, each block's outcomes committed in one transaction (a kill
 // loses at most that batch; running again skips stored keys), progress on stderr, Ctrl-C
 // finishes the runs in flight, commits them and stops.
