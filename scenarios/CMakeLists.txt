@@ -18,5 +18,5 @@ add_library(offrisk::scenarios ALIAS offrisk_scenarios)
 target_include_directories(offrisk_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(offrisk_scenarios
   PUBLIC offrisk::engine
-  PRIVATE tomlplusplus::tomlplusplus fmt::fmt offrisk::warnings)
+  PRIVATE ${OFFRISK_TOML_TARGET} fmt::fmt offrisk::warnings)
 target_compile_features(offrisk_scenarios PUBLIC cxx_std_17)
