@@ -451,27 +451,53 @@ constexpr int kMaxNesting = 64;
 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
+// The code point of the UTF-8 sequence at text[i] as "U+XXXX", or its first byte as
+// "byte 0xXX" when it is not a valid sequence (toml++ would refuse it as not UTF-8).
+std::string code_point_text(std::string_view text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char b0 = byte(i);
+  const std::size_t n = b0 >= 0xF0 && b0 < 0xF5 ? 4 : b0 >= 0xE0 ? 3 : b0 >= 0xC2 && b0 < 0xE0 ? 2 : 0;
+  if (n == 0 || i + n > text.size()) return fmt::format("byte 0x{:02x}", b0);
+  std::uint32_t cp = b0 & (0x7Fu >> n);
+  for (std::size_t k = 1; k < n; ++k) {
+    if ((byte(i + k) & 0xC0) != 0x80) return fmt::format("byte 0x{:02x}", b0);
+    cp = (cp << 6) | (byte(i + k) & 0x3Fu);
+  }
+  return fmt::format("U+{:04X}", cp);
+}
+
 // A cheap pre-scan of the text, outside strings and comments: the depth of [ and { (across
 // lines, as a multi-line array nests), and the dots of one line that are not a number's
 // (a header [a.b.c] or a dotted key a.b.c = 1 nests one table per dot; 1.5 and the
 // fractional seconds of a time are digit.digit). Conservative: a dotted key with numeric
 // parts counts fewer dots, which only lets it pass. On too deep a nesting records the
 // problem at the character where the limit is passed and returns false.
+// It also refuses a non-ASCII character outside strings and comments (TOML allows none
+// there, a UTF-8 byte-order mark at the start apart): toml++ 3.3 tests such a character
+// for Unicode whitespace with a function that reaches __builtin_unreachable for most code
+// points (U+00A1-U+0499, for one: found by fuzz/, issue 18), so it must never see one.
 bool check_nesting(std::string_view text, const Document& doc) {
   int depth = 0, dots = 0;
   std::uint32_t line = 1, column = 0;
-  const auto fail = [&](const char* what) {
+  const auto at = [&](std::string message) {
     toml::source_region where;
     where.begin = {line, column};
     where.end = where.begin;
-    doc.add(where, {},
-            fmt::format("nested too deep (got more than {} levels of {}, expected at most {})", kMaxNesting, what,
-                        kMaxNesting));
+    doc.add(where, {}, std::move(message));
     return false;
   };
-  for (std::size_t i = 0; i < text.size(); ++i) {
+  const auto fail = [&](const char* what) {
+    return at(fmt::format("nested too deep (got more than {} levels of {}, expected at most {})", kMaxNesting, what,
+                          kMaxNesting));
+  };
+  const std::size_t start = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;  // a UTF-8 byte-order mark
+  for (std::size_t i = start; i < text.size(); ++i) {
     const char c = text[i];
     ++column;
+    if (static_cast<unsigned char>(c) >= 0x80)
+      return at(fmt::format("TOML syntax error: a non-ASCII character outside a string or a comment (got {}, "
+                            "expected ASCII: keys, headers and values other than strings are ASCII)",
+                            code_point_text(text, i)));
     if (c == '\n') {
       ++line;
       column = 0;
@@ -498,12 +524,22 @@ bool check_nesting(std::string_view text, const Document& doc) {
         if (c == '"' && d == '\\') {  // an escape in a basic string
           ++i;
           ++column;
+          if (i < text.size() && text[i] == '\n') {  // a line-ending backslash
+            ++line;
+            column = 0;
+          }
           continue;
         }
         if (d == c && (!multi || (i + 2 < text.size() && text[i + 1] == c && text[i + 2] == c))) {
           if (multi) {
             i += 2;
             column += 2;
+            // one or two quotes just before the closing three are the string's own
+            // ("""a"""" is a" ): the closing delimiter is the last three of up to five
+            for (int extra = 0; extra < 2 && i + 1 < text.size() && text[i + 1] == c; ++extra) {
+              ++i;
+              ++column;
+            }
           }
           break;
         }

@@ -294,7 +294,10 @@ std::optional<toml::table> parse_file(const std::filesystem::path& path, const D
 /// store): positions and the display name are those of that file. Text nested deeper than
 /// 64 levels (brackets and braces, or non-numeric dots on one line: headers and dotted
 /// keys) is refused before toml++ sees it, `nested too deep (...)` at the character where
-/// the limit is passed: toml++ recurses per level and would overflow the stack. On a syntax error
+/// the limit is passed: toml++ recurses per level and would overflow the stack. So is a
+/// non-ASCII character outside strings and comments, which TOML allows nowhere else and on
+/// which toml++ 3.3 reaches undefined behaviour (`TOML syntax error: a non-ASCII character
+/// outside a string or a comment (got U+XXXX, ...)`). On a syntax error
 /// records `TOML syntax error: <description>` at the parser's position and returns nullopt.
 std::optional<toml::table> parse_string(std::string_view text, const Document& doc);
 

@@ -207,6 +207,35 @@ TEST_SUITE("tools/hardening: crashes") {
     check_refused(box, "validate " + vessel, "ocimf_vlcc_ballast.toml:1:");
   }
 
+  TEST_CASE("a non-ASCII character outside strings and comments is a clean error before toml++ sees it") {
+    // found by fuzz/fuzz_scenario: toml++ 3.3 tests such a character for Unicode whitespace
+    // and reaches __builtin_unreachable (U+0498 in a table header, the file of
+    // tests/data/fuzz_non_ascii_header.toml); UBSan in the fuzz build reports it
+    const Sandbox box;
+    const std::string header = box.path("tests/data/fuzz_non_ascii_header.toml");
+    check_refused(box, "validate " + header, header + ":4:6: TOML syntax error: a non-ASCII character outside a "
+                                                      "string or a comment (got U+0498,");
+    check_refused(box, "sim " + header, "(got U+0498,");
+    const std::string key = box.write("key.toml", "name = \"x\"\n\xC3\xA9 = 1\n");
+    check_refused(box, "validate " + key, key + ":2:1: TOML syntax error: a non-ASCII character");
+    const std::string bad_utf8 = box.write("bytes.toml", "x = 1 \xFF\n");
+    check_refused(box, "validate " + bad_utf8, "(got byte 0xff,");
+    // in strings and comments, and as a byte-order mark, non-ASCII is fine
+    const std::string calm = slurp(box.path("scenarios/cases/calm.toml"));
+    const std::string ok = box.write("scenarios/cases/utf8.toml", "\xEF\xBB\xBF# caf\xC3\xA9 \xE2\x89\x88\n" + calm +
+                                                                       "[notes]\nby = \"\xC3\x85lesund\"\n");
+    const Run r = run_offrisk("validate " + ok);
+    CAPTURE(r.err);
+    CHECK(contains(r.err, "notes"));
+    CHECK_FALSE(contains(r.err, "non-ASCII"));
+    // the scan keeps its place in a multi-line string: one or two quotes before the
+    // closing three are the string's ("""a"""" is a"), and a line-ending backslash ends a line
+    const std::string quotes = box.write("quotes.toml", "x = \"\"\"a\"\"\"\" \xC3\xA9\n");
+    check_refused(box, "validate " + quotes, quotes + ":1:14: TOML syntax error: a non-ASCII character");
+    const std::string backslash = box.write("backslash.toml", "x = \"\"\"a \\\n  b\"\"\"\ny = 1 \xC3\xA9\n");
+    check_refused(box, "validate " + backslash, backslash + ":3:7: TOML syntax error: a non-ASCII character");
+  }
+
   TEST_CASE("a store with failure_position.position_index -1 or 2e9 is not a valid store, exit 2") {
     for (const char* index : {"-1", "2000000000", "1"}) {
       CAPTURE(index);
