@@ -1,5 +1,5 @@
 # offrisk_scenarios: input files (TOML) -> engine parameters, with validation that reports
-# every problem as file:line:col: key: message (style.md §3.1, §3.6; scenarios/README.md).
+# every problem as file:line:col: key: message (docs/architecture.md §3, §6; scenarios/README.md).
 add_library(offrisk_scenarios
   campaign_file.cpp
   error.cpp
@@ -18,5 +18,5 @@ add_library(offrisk::scenarios ALIAS offrisk_scenarios)
 target_include_directories(offrisk_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(offrisk_scenarios
   PUBLIC offrisk::engine
-  PRIVATE tomlplusplus::tomlplusplus fmt::fmt offrisk::warnings)
+  PRIVATE ${OFFRISK_TOML_TARGET} fmt::fmt offrisk::warnings)
 target_compile_features(offrisk_scenarios PUBLIC cxx_std_17)

@@ -32,19 +32,19 @@ bool contains(const std::string& s, const std::string& part) { return s.find(par
 TEST_SUITE("risk/joint cells") {
   TEST_CASE("the default campaign's case keys are those the sector-only matrix gave") {
     // taken with the sector-only matrix (main before [[climate.cell]] existed; re-taken for
-    // the engine models offrisk-engine/4 and /5 and for the campaign's move to
-    // west_africa_sectors.toml, since every key hashes the engine model and the input files'
-    // text): 3240 keys, the first and
-    // last, and FNV-1a over all their texts in matrix order. A change here without a new
+    // the engine models offrisk-engine/4 and /5, for the campaign's move to
+    // west_africa_sectors.toml and for the bundled files' comments pointing at docs/ instead
+    // of the design notes, since every key hashes the engine model and the input files'
+    // text): 3240 keys, the first and last, and FNV-1a over all their texts in matrix order. A change here without a new
     // engine model version or an edit of a bundled input means stores no longer resume.
     const auto c = scenarios::load_campaign(source_path("scenarios/campaigns/west_africa_sectors.toml"));
     const risk::Matrix m = risk::expand_matrix(c);
     std::uint64_t h = risk::kFnvOffset;
     for (const risk::RunCase& rc : m.cases) h = risk::fnv1a(h, risk::key_text(rc.key));
     REQUIRE(m.cases.size() == 3240);
-    CHECK(risk::key_text(m.cases.front().key) == "4307a8625eec6481");
-    CHECK(risk::key_text(m.cases.back().key) == "c228465d76b51e1d");
-    CHECK(risk::key_text(h) == "7273634b314cfe14");
+    CHECK(risk::key_text(m.cases.front().key) == "634cb2067b8e2721");
+    CHECK(risk::key_text(m.cases.back().key) == "9ad93ec11e0a7ebd");
+    CHECK(risk::key_text(h) == "f002b11f226d7794");
   }
 
   TEST_CASE("a campaign of joint cells has one environment cell per entry with its own probability") {
