@@ -26,6 +26,13 @@ void* operator new(std::size_t n) {
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+// the nothrow forms too (std::stable_sort's temporary buffer uses them): otherwise the
+// library's nothrow new would pair with the free() above (ASan: alloc-dealloc-mismatch)
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  ++g_allocations;
+  return std::malloc(n == 0 ? 1 : n);
+}
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
 using namespace offrisk::engine;
 
