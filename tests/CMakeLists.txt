@@ -89,7 +89,7 @@ set_tests_properties("report: a limits store's polar limit diagram opens in head
                      PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS browser)
 
 # counts every operator new of the process: its own binary, run single-threaded
-offrisk_test(offrisk_allocation_tests engine_no_allocation_test.cpp)
+offrisk_test(offrisk_allocation_tests engine_no_allocation_test.cpp counting_new.cpp)
 
 # the SQLite store: temporary files under /tmp, removed at the end of each test
 offrisk_test(offrisk_db_tests
@@ -142,5 +142,5 @@ offrisk_test(offrisk_hydro_tests
 target_link_libraries(offrisk_hydro_tests PRIVATE offrisk::hydro)
 
 # the Cummins step under a counting operator new: its own binary, single-threaded
-offrisk_test(offrisk_hydro_allocation_tests hydro_no_allocation_test.cpp)
+offrisk_test(offrisk_hydro_allocation_tests hydro_no_allocation_test.cpp counting_new.cpp)
 target_link_libraries(offrisk_hydro_allocation_tests PRIVATE offrisk::hydro)

@@ -3,10 +3,6 @@
 // Its own executable, run single-threaded, so that no other thread allocates meanwhile.
 #include <doctest/doctest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "engine/approach.hpp"
 #include "engine/capability.hpp"
 #include "engine/units.hpp"
@@ -14,25 +10,9 @@
 #include "scenarios/tug_file.hpp"
 #include "engine/vessel.hpp"
 #include "tests/support.hpp"
+#include "tests/counting_new.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-// the nothrow forms too (std::stable_sort's temporary buffer uses them): otherwise the
-// library's nothrow new would pair with the free() above (ASan: alloc-dealloc-mismatch)
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  ++g_allocations;
-  return std::malloc(n == 0 ? 1 : n);
-}
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+using offrisk::testing::allocations;
 
 using namespace offrisk::engine;
 
@@ -45,10 +25,10 @@ TEST_SUITE("engine/no_allocation") {
       VesselState s;
       s.x[kU] = 2.0;
       const Orders o{20 * kDeg, telegraph_rps(v.engine, Telegraph::kHalfAhead)};
-      const long before = g_allocations.load();
+      const long before = allocations();
       bool ok = true;
       for (int i = 0; i < 1000; ++i) ok = step(v, s, o, env, Eigen::Vector3d(1e5, -2e5, 3e6), 0.5) && ok;
-      const long after = g_allocations.load();
+      const long after = allocations();
       CHECK(ok);
       CHECK(after == before);
     }
@@ -58,9 +38,9 @@ TEST_SUITE("engine/no_allocation") {
     auto sc = offrisk::scenarios::load_scenario(offrisk::testing::source_path("scenarios/cases/calm.toml"));
     const auto allocations_for = [&](double duration) {
       sc.model.scenario.max_duration = duration;
-      const long before = g_allocations.load();
+      const long before = allocations();
       const Outcome o = simulate_approach(sc.model, sc.run);
-      const long after = g_allocations.load();
+      const long after = allocations();
       CHECK(o.status == RunStatus::kTimeout);  // both runs stop on the clock
       return after - before;
     };
@@ -77,10 +57,10 @@ TEST_SUITE("engine/no_allocation") {
     Environment env;  // a following wind: held, so the search refines around an allocation
     env.wind_speed = 20.0 * kKnot;
     env.wind_from = kPi;
-    const long before = g_allocations.load();
+    const long before = allocations();
     const CapabilityResult r = static_capability(v, &tug, 1, env, 0.0);
     const double beam = capability_utilisation(v, &tug, 1, offrisk::testing::mixed_weather(), 0.0, 1.0);
-    const long after = g_allocations.load();
+    const long after = allocations();
     CHECK(r.utilisation < 1.0);
     CHECK(beam > 0.0);
     CHECK(after == before);
