@@ -21,8 +21,8 @@
 // (a funnel narrowing to the connection point), or the bow has overshot the connection
 // point by more than connect_tolerance unconnected (with abort_cross_track set), or it has
 // come within connect_tolerance of the point's abeam more than abort_missed_by off the
-// track (the point missed: at a creep no stern actuator moves a VLCC's bow sideways by
-// its own length of beam, and a master backs off and tries again), or abort_after has
+// track (the point missed: at a creep no stern actuator moves a VLCC's bow tens of metres
+// sideways, and a master backs off and tries again), or abort_after has
 // passed without a connection, the mooring master follows the emergency procedure of
 // failure.hpp (no failure needed) and the run ends `aborted_clear` once clear — or a near
 // miss or collision on the way out. Without it such a run would only time out and its

@@ -13,7 +13,7 @@
 namespace offrisk::engine {
 namespace {
 
-constexpr double kOnCentreline = 1.0;  // [m] (a towline within 1 m of it leads from the centreline)
+constexpr double kOnCentreline = 1.0;  // [m] a towline within 1 m of it leads from the centreline (assumption: a tolerance on the attachment point, not a physical value)
 
 double round_to(double value, double step) {
   return step > 0.0 ? step * std::round(value / step) : value;
@@ -347,7 +347,8 @@ void decide(const AutopilotParams& p, const AutopilotDesign& d, const AutopilotI
                                    std::min(p.drift_max, kMaxCrab - crab));
   }
   e[2] = wrap_pi(e[2] - s.drift_allowance);
-  Eigen::Vector3d tau = -d.K * e - idle.total() - d.D * nu_r;
+  const Eigen::Vector3d feedback = -d.K * e, idle_load = idle.total(), damping = d.D * nu_r;
+  Eigen::Vector3d tau = feedback - idle_load - damping;
   if (!s.filters_started) {
     s.surge_demand = tau.x();
     s.yaw_demand = 0.0;
@@ -375,7 +376,7 @@ void decide(const AutopilotParams& p, const AutopilotDesign& d, const AutopilotI
   const bool useful = std::abs(lever) * fn_max >= p.rudder_min_moment_fraction * p.max_force.z();
   // with no rudder inflow the tugs alone steer, with their order interval and hysteresis
   // for a lag the gain's design does not know: the heading loop is slowed (item 7)
-  if (!useful) tau.z() = -p.tug_only_gain * d.K.row(2).dot(e) - idle.total().z() - d.D.row(2).dot(nu_r);
+  if (!useful) tau.z() = p.tug_only_gain * feedback.z() - idle_load.z() - damping.z();
 
   // tugs: the speed by the stern tug's pull; the slow part of the yaw moment, or all of it
   // when the rudder has no inflow to steer with (a filtered demand on the only actuator
