@@ -274,7 +274,7 @@ Outcome simulate_approach(const ApproachModel& m, const ApproachCase& c,
     if (detail::end_or_advance_phase(m, fail, k, run, out)) break;
 
     // the mooring master's orders for the phase, and the telegraph carried out
-    const detail::Reference ref = detail::reference_for(sc, run.phase, k, env, run.tr);
+    const detail::Reference ref = detail::reference_for(m, run.phase, k, env, run.tr);
     const int telegraph = detail::give_orders(m, fail, k, env, ref, run);
 
     // the conduct of the manoeuvre proper: until connected, never after an abort

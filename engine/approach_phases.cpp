@@ -7,6 +7,8 @@
 #include <cmath>
 
 #include "engine/units.hpp"
+#include "engine/waves.hpp"
+#include "engine/wind.hpp"
 
 namespace offrisk::engine::detail {
 
@@ -15,9 +17,43 @@ namespace {
 // crab angle limits (assumption): beyond 45 deg the tanker would lie across the FPSO's
 // stern; the floor keeps the angle defined when the speed asked for is zero
 constexpr double kCrabSpeedFloor = 0.25;  // [m/s]
+// the way a master keeps on in a cross set: enough for a crab of at most kCrabHold
+// (assumption: 20 deg, well inside kMaxCrab, so that the set is held with a margin), but
+// at most kCrabSpeedCap of the connection speed (assumption: a margin under it for the
+// speed's own wander), so that he can still connect
+constexpr double kCrabHold = 20.0 * kDeg;
+constexpr double kCrabSpeedCap = 0.8;
+// backing away from an approach called off (assumption: about 1 kn astern through the
+// water is a controlled retreat for a VLCC, and half the tugs' pull leaves them a reserve)
+constexpr double kBackOffSpeed = 0.5;       // [m/s]
+constexpr double kBackOffTugFraction = 0.5; // [-]
+// ... unless it is closing faster than it could connect within this of the point
+// (assumption: about a ballast VLCC's head reach from 1 kn with its engine stopped)
+constexpr double kCrashStopRange = 300.0;   // [m]
 
 Eigen::Vector2d bow_of(const ApproachModel& m, const State& x) {
   return Eigen::Vector2d(x[kX], x[kY]) + rotate_by(x[kPsi], m.bow_chock_b);
+}
+
+// the leeway the wind and the waves give the tanker lying at the track heading: the speed
+// through the water at which the hull's cross-flow drag ½ ρ C_D L d v|v| (the low-speed
+// hull of hull.hpp, whose lateral drag is the only one left at a creep) balances their
+// lateral load at rest, v_l = sgn(Y) sqrt(|Y| / (½ ρ C_D L d)); its component across the
+// track [m/s]. The mooring master's internal model (docs/physics.md §4): he knows how far
+// the wind sets a ballast tanker, he does not measure it. Pure, no allocation.
+double leeway_across(const Vessel& v, const Environment& env, const Track& tr) noexcept {
+  const double psi = tr.heading, c = std::cos(psi), s = std::sin(psi);
+  double y = 0.0;
+  if (env.wind_speed > 0.0) {
+    const double wn = -env.wind_speed * std::cos(env.wind_from), we = -env.wind_speed * std::sin(env.wind_from);
+    const double u_aw = c * wn + s * we, v_aw = -s * wn + c * we;
+    y += wind_force(v.wind, env.rho_air, v.length, std::atan2(-v_aw, -u_aw), std::hypot(u_aw, v_aw)).y();
+  }
+  if (env.hs > 0.0) y += wave_drift_force(v.drift, v.rho, v.length, wrap_pi(env.waves_from - psi), env.hs).y();
+  const double drag = 0.5 * v.rho * v.crossflow.cd_lateral * v.scale.length * v.scale.draught;
+  if (!(drag > 0.0) || y == 0.0) return 0.0;
+  const double v_l = std::copysign(std::sqrt(std::abs(y) / drag), y);  // to starboard of the ship, b
+  return v_l * Eigen::Vector2d(-s, c).dot(tr.k);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -57,18 +93,38 @@ void abort_after_detection(const FailureSpec& fail, Run& run, Outcome& out) noex
 // the approach is called off (operational abort): the bow outside the funnel about the
 // track, or past the connection point by more than the connection tolerance without being
 // connected (the funnel ends there: a master who has overshot backs off rather than
-// manoeuvre under the FPSO's stern), or no connection after abort_after
-void call_off(const ApproachScenario& sc, const Look& k, Run& run, Outcome& out) noexcept {
-  const bool off_track =
-      (sc.abort_cross_track > 0.0 &&
-       (std::abs(k.across) > sc.abort_cross_track + std::max(k.d, 0.0) * std::tan(sc.abort_corridor) ||
-        k.d < -sc.connect_tolerance)) ||
-      (sc.abort_missed_by > 0.0 && k.d <= sc.connect_tolerance && std::abs(k.across) > sc.abort_missed_by);
-  if (run.phase == Phase::kApproach && !out.abort_time &&
-      (off_track || (sc.abort_after > 0.0 && run.s.time >= sc.abort_after))) {
+// manoeuvre under the FPSO's stern), or the point missed abeam, or no connection after
+// abort_after; and held on the hawser, the crew let go at its working limit. Each names
+// itself in the outcome's reason.
+void call_off(const ApproachModel& m, const Look& k, Run& run, Outcome& out) noexcept {
+  const ApproachScenario& sc = m.scenario;
+  if (out.abort_time) return;
+  // held on the hawser: let go when the hawser's tension has passed its working limit,
+  // as a crew watching the load cell does, rather than ride the snatches to a parting
+  if (run.phase == Phase::kHold && m.hawser && m.hawser->working_limit > 0.0 && run.hawser.connected &&
+      !run.hawser.broken && run.hawser.peak_tension > m.hawser->working_limit) {
     out.abort_time = run.s.time;
     run.phase = Phase::kEmergency;
-    run.called_off = true;
+    run.hawser.connected = false;
+    run.called_off = "let go in the hold, the hawser past its working limit, and stayed clear of the facility";
+    return;
+  }
+  if (run.phase != Phase::kApproach) return;
+  const char* why = nullptr;
+  if (sc.abort_cross_track > 0.0 &&
+      std::abs(k.across) > sc.abort_cross_track + std::max(k.d, 0.0) * std::tan(sc.abort_corridor)) {
+    why = "the approach was called off, the bow outside the funnel about the track, and stayed clear of the facility";
+  } else if (sc.abort_cross_track > 0.0 && k.d < -sc.connect_tolerance) {
+    why = "the approach was called off, past the connection point without connecting, and stayed clear of the facility";
+  } else if (sc.abort_missed_by > 0.0 && k.d <= sc.connect_tolerance && std::abs(k.across) > sc.abort_missed_by) {
+    why = "the approach was called off, the connection point missed abeam, and stayed clear of the facility";
+  } else if (sc.abort_after > 0.0 && run.s.time >= sc.abort_after) {
+    why = "the approach was called off, not connected within abort_after, and stayed clear of the facility";
+  }
+  if (why) {
+    out.abort_time = run.s.time;
+    run.phase = Phase::kEmergency;
+    run.called_off = why;
   }
 }
 
@@ -135,9 +191,7 @@ bool emergency_clear(const ApproachModel& m, const FailureSpec& fail, const Look
   else if (run.clear_since < 0.0) run.clear_since = run.s.time;
   if (run.clear_since >= 0.0 && run.s.time - run.clear_since >= fail.p.clear_time) {
     out.status = RunStatus::kAbortedClear;
-    out.reason = run.called_off
-                     ? "the approach was called off (off its track or too slow) and stayed clear of the facility"
-                     : "aborted after the failure and stayed clear of the facility";
+    out.reason = run.called_off ? run.called_off : "aborted after the failure and stayed clear of the facility";
     return true;
   }
   return false;
@@ -159,6 +213,27 @@ void emergency_procedure(const ApproachModel& m, const Look& k, Run& run) noexce
     const Tug& t = m.tugs[static_cast<std::size_t>(i)];
     const bool aft = t.attachment == TugAttachment::kStern || t.attachment == TugAttachment::kCentreLeadAft;
     ap.tug[static_cast<std::size_t>(i)] = {t.bollard_pull, aft ? kPi : wrap_pi(away_b)};
+  }
+}
+
+// the operational call-off (no failure): the mooring master backs away under control, as
+// from any approach he gives up, not with a crash stop: slow astern until the tanker makes
+// kBackOffSpeed astern along the track, then stop (and slow astern again when it falls
+// below half that); the rudder amidships (going astern it steers little); each tug pulls
+// away at kBackOffTugFraction of its bollard pull, a stern tug straight astern
+void back_off(const ApproachModel& m, const Look& k, Run& run) noexcept {
+  const State& x = run.s.x;
+  AutopilotState& ap = run.ap;
+  const int stop = telegraph_index(Telegraph::kStop), slow_astern = telegraph_index(Telegraph::kSlowAstern);
+  if (k.u_track > -0.5 * kBackOffSpeed) ap.telegraph = slow_astern;
+  else if (k.u_track < -kBackOffSpeed) ap.telegraph = stop;
+  ap.rudder = 0.0;
+  const Eigen::Vector2d away_n = Eigen::Vector2d(x[kX], x[kY]) - m.facility.position_n;
+  const double away_b = std::atan2(away_n.y(), away_n.x()) - x[kPsi];
+  for (int i = 0; i < run.n_tugs; ++i) {
+    const Tug& t = m.tugs[static_cast<std::size_t>(i)];
+    const bool aft = t.attachment == TugAttachment::kStern || t.attachment == TugAttachment::kCentreLeadAft;
+    ap.tug[static_cast<std::size_t>(i)] = {kBackOffTugFraction * t.bollard_pull, aft ? kPi : wrap_pi(away_b)};
   }
 }
 
@@ -210,7 +285,7 @@ void failure_and_aborts(const ApproachModel& m, const FailureSpec& fail, const L
                         Outcome& out) noexcept {
   failure_event(m, fail, k, run, out);
   abort_after_detection(fail, run, out);
-  call_off(m.scenario, k, run, out);
+  call_off(m, k, run, out);
 }
 
 bool end_or_advance_phase(const ApproachModel& m, const FailureSpec& fail, const Look& k, Run& run,
@@ -227,14 +302,27 @@ bool end_or_advance_phase(const ApproachModel& m, const FailureSpec& fail, const
   return false;
 }
 
-Reference reference_for(const ApproachScenario& sc, Phase phase, const Look& k, const Environment& env,
+Reference reference_for(const ApproachModel& m, Phase phase, const Look& k, const Environment& env,
                         const Track& tr) noexcept {
+  const ApproachScenario& sc = m.scenario;
   const double d = k.d;
   double u_ref = 0.0, along = 0.0;
+  const double c_across = env.current_n.dot(tr.k), c_along = env.current_n.dot(tr.t);
+  const double set_across = c_across;
   if (phase == Phase::kApproach) {
     // the speed profile up to the connection point; past it, hold the point
     u_ref = d > 0.0 ? sc.speed_by_distance(d) : 0.0;
     along = d > 0.0 ? 0.0 : -d;
+    if (d > 0.0) {
+      // in a cross set (the current's and the leeway) the mooring master keeps the way on
+      // that lets the crab hold the track, |set| / tan kCrabHold through the water (a head
+      // current gives that way by itself; a following one he does not chase towards the
+      // FPSO), never more than kCrabSpeedCap of the connection speed, so that he can
+      // connect; a larger set he takes as it comes, on the drift allowance (assumptions)
+      const double set = std::abs(set_across + leeway_across(m.vessel, env, tr));
+      const double keep_way = set / std::tan(kCrabHold) + std::min(c_along, 0.0);
+      u_ref = std::max(u_ref, std::min(keep_way, kCrabSpeedCap * sc.connect_speed));
+    }
   } else if (phase == Phase::kHold) {
     // no position along the track: the tanker lies where the tug's hold-back and the
     // hawser balance, as in offloading; the autopilot keeps it still and in line
@@ -242,16 +330,16 @@ Reference reference_for(const ApproachScenario& sc, Phase phase, const Look& k, 
   } else {
     u_ref = -sc.depart_speed;
   }
-  // the heading asked for crabs into the cross-track current (the mooring master's
-  // allowance): the hull is laid along the water's flow past it, w = u_ref t - c, from
-  // ahead when the ship outruns the current and from astern in a following current
-  // (turning across a following current would bare the whole side to it); within
-  // ±kCrabSpeedFloor of w_t = 0 the allowance fades through zero so that it is continuous
-  const double c_across = env.current_n.dot(tr.k), c_along = env.current_n.dot(tr.t);
+  // the heading asked for crabs into the set across the track (the mooring master's
+  // allowance): the hull is laid along the water's flow past it, w = u_ref t - c (and, on
+  // the approach, the leeway), from ahead when the ship outruns the current and from astern
+  // in a following current (turning across a following current would bare the whole side
+  // to it); within ±kCrabSpeedFloor of w_t = 0 the allowance fades through zero so that it
+  // is continuous
   const double w_t = u_ref - c_along;
   const double crab = std::clamp(std::abs(w_t) >= kCrabSpeedFloor
-                                     ? std::atan(-c_across / w_t)
-                                     : std::atan(-c_across / kCrabSpeedFloor) * w_t / kCrabSpeedFloor,
+                                     ? std::atan(-set_across / w_t)
+                                     : std::atan(-set_across / kCrabSpeedFloor) * w_t / kCrabSpeedFloor,
                                  -kMaxCrab, kMaxCrab);
   return {u_ref, along, crab};
 }
@@ -278,7 +366,12 @@ int give_orders(const ApproachModel& m, const FailureSpec& fail, const Look& k, 
   // he is late in a human slip)
   const HumanSlip slip = human_slip(fail, run.t_fail, run.s.time);
   if (run.phase == Phase::kEmergency) {
-    emergency_procedure(m, k, run);
+    // a call-off backs away under control, unless the tanker is still closing near the
+    // point faster than it could connect: that overshoot is stopped with everything, as
+    // after a failure
+    const bool overshooting = k.u_track > m.scenario.connect_speed && k.d < kCrashStopRange;
+    if (run.called_off && !overshooting) back_off(m, k, run);
+    else emergency_procedure(m, k, run);
   } else if (!slip.late) {
     decide(m.autopilot, m.design, in, run.ap);
   }

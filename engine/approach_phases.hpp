@@ -65,7 +65,7 @@ struct Run {
   bool tugs_made_fast = false;
   double stuck_rudder = 0.0;          ///< the rudder angle a failed steering gear holds [rad]
   double clear_since = -1.0;          ///< emergency: clear (see emergency_clear) since [s]; < 0: not clear
-  bool called_off = false;            ///< the operational abort, without a failure
+  const char* called_off = nullptr;   ///< the operational abort, without a failure: why (the outcome's reason), or none
   ContactWorkspace ws_outline, ws_domain;
 
   // fixed at the start
@@ -105,7 +105,7 @@ struct Reference {
   double crab;   ///< heading allowance into the cross-track current [rad]
 };
 
-Reference reference_for(const ApproachScenario& sc, Phase phase, const Look& k, const Environment& env,
+Reference reference_for(const ApproachModel& m, Phase phase, const Look& k, const Environment& env,
                         const Track& tr) noexcept;
 
 /// The mooring master's orders for this step, into run.ap. Returns the telegraph step

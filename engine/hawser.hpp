@@ -29,6 +29,8 @@ struct Hawser {
   double length = 0.0;   ///< L, unstretched length chock to chock [m], > 0
   Table1d tension;       ///< strain ε [-] → tension T [N]; x from 0 increasing, y from 0 non-decreasing, >= 2 points
   double breaking_load = 0.0;  ///< MBL [N], > 0: the line parts when T exceeds it
+  /// The tension the crew let go at, watching the load cell [N]; 0: none (they ride it out).
+  double working_limit = 0.0;
 };
 
 /// Tension [N] of the hawser when its chocks are distance_between_chocks [m] apart: 0 when

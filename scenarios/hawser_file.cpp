@@ -71,7 +71,9 @@ std::vector<Problem> read_hawser(const fs::path& path, eng::Hawser& h) {
     root.string("description", false);
     h.length = root.number("length_m", kPositive).value_or(0.0);
     h.breaking_load = root.number("breaking_load_kN", kPositive).value_or(0.0) * eng::kKiloNewton;
-    root.optional_number("working_limit_fraction", Range{0.0, 1.0, false, true});
+    if (const auto f = root.optional_number("working_limit_fraction", Range{0.0, 1.0, false, true})) {
+      h.working_limit = *f * h.breaking_load;
+    }
     read_load_elongation(root, h);
   });
 }

@@ -17,10 +17,9 @@
 namespace offrisk::scenarios {
 
 /// Loads the hawser file at path into SI (length [m], tension table strain [-] -> [N],
-/// breaking load [N]). Throws InputError listing every problem of the file if there is
+/// breaking load [N], working limit = working_limit_fraction x breaking load [N], 0 when
+/// the key is absent). Throws InputError listing every problem of the file if there is
 /// any; a file that cannot be read is one Problem at line 0, column 0.
-/// `working_limit_fraction` is checked but not returned: engine::Hawser has no field for
-/// it yet.
 engine::Hawser load_hawser(const std::filesystem::path& path);
 
 /// Reads and checks the hawser file at path exactly as load_hawser() does, but returns

@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "engine/approach.hpp"
@@ -73,6 +74,80 @@ TEST_SUITE("engine/approach") {
     CHECK(o.tug_max_fraction[0] > 0.5);
     CHECK(o.status == RunStatus::kAbortedClear);  // beyond what the actuators hold: called off, clear
     CHECK(o.end_time <= sc.model.scenario.max_duration + sc.model.scenario.dt);
+  }
+
+  TEST_CASE("in a beam breeze the master keeps way on to the connection point for his crab, and connects") {
+    // 2.5 kn of wind abeam set the ballast tanker 0.085 m/s to leeward (6.6 % of the wind):
+    // over the last 50 m he asks for the way a 20 deg crab needs (capped at 0.8 of the
+    // connection speed, 0.21 m/s), where in calm he creeps at the profile's 0.1-0.3 kn.
+    // Measured: 0.103 m/s in calm, 0.133 in the breeze (0.091 before the way was kept on)
+    const auto mean_speed_last_50m = [](const offrisk::scenarios::Scenario& sc) {
+      std::vector<TraceSample> trace;
+      const Outcome o = simulate_approach(sc.model, sc.run, &trace);
+      INFO("status " << status_name(o.status) << ": " << o.reason);
+      CHECK(o.status == RunStatus::kConnected);
+      double sum = 0.0;
+      int n = 0;
+      for (const TraceSample& t : trace) {
+        if (o.time_to_connect && t.t > *o.time_to_connect) break;
+        if (t.distance_to_go > 50.0 || t.distance_to_go < 0.0) continue;
+        sum += t.u;
+        ++n;
+      }
+      REQUIRE(n > 0);
+      return sum / n;
+    };
+    auto sc = bundled_case("calm");
+    const double calm = mean_speed_last_50m(sc);
+    sc.run.env.wind_speed = 2.5 * kKnot;
+    sc.run.env.wind_from = wrap_pi(sc.model.facility.heading + sc.model.scenario.track_angle_f + 90.0 * kDeg);
+    const double breeze = mean_speed_last_50m(sc);
+    CHECK(calm < 0.11);
+    CHECK(breeze > 1.2 * calm);
+    CHECK(breeze <= sc.model.scenario.connect_speed);
+  }
+
+  TEST_CASE("an approach called off far out backs away at slow astern with its tugs at half pull, and says why") {
+    const auto sc = bundled_case("beam_current_wind");
+    std::vector<TraceSample> trace;
+    const Outcome o = simulate_approach(sc.model, sc.run, &trace);
+    INFO("status " << status_name(o.status) << ": " << o.reason);
+    REQUIRE(o.abort_time);
+    CHECK_FALSE(o.failure_time);
+    CHECK(std::string(o.reason).find("outside the funnel") != std::string::npos);
+    // no crash stop: never more than slow astern, the tug's order half its pull (its force
+    // eases down to it at the tug's rate), the rudder amidships
+    int after = 0;
+    for (const TraceSample& t : trace) {
+      if (t.t <= *o.abort_time + 1.0) continue;
+      ++after;
+      CHECK(t.telegraph >= telegraph_index(Telegraph::kSlowAstern));
+      CHECK(t.rudder_order == 0.0);
+    }
+    CHECK(after >= 3);
+    CHECK(trace.back().tug_force[0] <= 0.5 * sc.model.tugs[0].bollard_pull * 1.01);
+  }
+
+  TEST_CASE("held on the hawser the crew let go once its tension passes the working limit, and the tanker backs off clear") {
+    // the calm approach peaks at about 0.6 MN on the hawser in its hold: with a working
+    // limit of a tenth of the 4.9 MN break the crew let go at the first pull past 0.49 MN;
+    // without one (0: they ride it out) the same run connects and holds
+    auto sc = bundled_case("calm");
+    REQUIRE(sc.model.hawser);
+    CHECK(sc.model.hawser->working_limit == doctest::Approx(0.55 * 4.9e6));  // the bundled file's OCIMF 55 %
+    sc.model.hawser->working_limit = 0.1 * sc.model.hawser->breaking_load;
+    const Outcome o = simulate_approach(sc.model, sc.run);
+    INFO("status " << status_name(o.status) << ": " << o.reason);
+    CHECK(o.status == RunStatus::kAbortedClear);
+    CHECK(std::string(o.reason).find("let go in the hold") != std::string::npos);
+    REQUIRE(o.time_to_connect);
+    REQUIRE(o.abort_time);
+    CHECK(*o.abort_time > *o.time_to_connect);
+    CHECK(o.peak_hawser_tension > sc.model.hawser->working_limit);
+    CHECK(o.peak_hawser_tension < 0.2 * sc.model.hawser->breaking_load);  // let go at the first pull past it
+    CHECK_FALSE(o.hawser_broken);
+    sc.model.hawser->working_limit = 0.0;
+    CHECK(simulate_approach(sc.model, sc.run).status == RunStatus::kConnected);
   }
 
   TEST_CASE("an approach set off its track is called off and ends clear instead of timing out") {
