@@ -1,8 +1,10 @@
 // The sampled Cases in the store; see sampling_store.hpp.
 #include "db/sampling_store.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <unordered_map>
 #include <unordered_set>
 
 #include <fmt/format.h>
@@ -184,6 +186,44 @@ risk::SampledTable read_sampled_table(Database& db, std::int64_t campaign_id) {
     }
   }
   return t;
+}
+
+void read_sampled_atoms(Database& db, const risk::RiskTable& grid, risk::SampledTable& t) {
+  // the few grid Cases first (one per atom sampled), then one scan of sample_case in the
+  // order read_sampled_table read it
+  struct Atom {
+    std::int32_t cell = -1, position = -1;
+  };
+  std::unordered_map<std::string, Atom> atoms;
+  {
+    Statement st(db,
+                 "SELECT g.case_key, g.cell_id, g.position_index FROM run_case g "
+                 "WHERE g.case_key IN (SELECT DISTINCT grid_case_key FROM sample_case)");
+    while (st.step()) {
+      const std::int64_t cell_id = st.column_int64(1);
+      const auto it = std::lower_bound(grid.cells.begin(), grid.cells.end(), cell_id,
+                                       [](const risk::RiskCell& c, std::int64_t id) { return c.cell_id < id; });
+      if (it == grid.cells.end() || it->cell_id != cell_id)
+        throw DamagedStore(fmt::format("not a valid offrisk store: run_case.cell_id: not a cell of its campaign (got {})", cell_id));
+      Atom a;
+      a.cell = static_cast<std::int32_t>(it - grid.cells.begin());
+      if (!st.column_is_null(2)) a.position = static_cast<std::int32_t>(st.column_int64(2));
+      atoms.emplace(st.column_text(0), a);
+    }
+  }
+  Statement st(db, "SELECT grid_case_key FROM sample_case NOT INDEXED ORDER BY rowid");
+  std::size_t i = 0;
+  while (st.step()) {
+    if (i >= t.cases.size()) throw DamagedStore("not a valid offrisk store: sample_case: changed while it was read");
+    const auto it = atoms.find(st.column_text(0));
+    if (it == atoms.end())
+      throw DamagedStore(fmt::format("not a valid offrisk store: sample_case.grid_case_key: not a Case of the store (got '{}')",
+                                     st.column_text(0)));
+    t.cases[i].cell = it->second.cell;
+    t.cases[i].position = t.cases[i].failure >= 0 ? it->second.position : -1;
+    ++i;
+  }
+  if (i != t.cases.size()) throw DamagedStore("not a valid offrisk store: sample_case: changed while it was read");
 }
 
 }  // namespace offrisk::db

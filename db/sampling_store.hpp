@@ -43,4 +43,12 @@ std::vector<bool> grid_flags(Database& db, const risk::Matrix& grid);
 /// negative) and on an unknown failure or status.
 risk::SampledTable read_sampled_table(Database& db, std::int64_t campaign_id);
 
+/// Fills every Case's atom (risk::SampledRiskCase::cell and position) of t, as read by
+/// read_sampled_table from the same store, from its grid Case (sample_case.grid_case_key):
+/// the cell as an index into grid.cells (the campaign's grid RiskTable, db/risk_reader.hpp),
+/// the position as its position_index (NULL: -1). Only a what-if on cells or positions
+/// needs it (risk::reweight_sampled), so the query's reader leaves it out. Throws
+/// DamagedStore when a grid Case is missing or its cell is not one of grid's.
+void read_sampled_atoms(Database& db, const risk::RiskTable& grid, risk::SampledTable& t);
+
 }  // namespace offrisk::db

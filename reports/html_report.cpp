@@ -137,6 +137,13 @@ std::string rounds_section(const ReportData& d) {
   return out + table({"Round", "Cases added", "P per " + d.operation + " [-]", "Stop rule"}, rows);
 }
 
+// whether the estimate's normal-speed histogram has a bin to draw (an empty chart would
+// have no y extent, which Vega warns about)
+bool has_sampled_bins(const risk::SampledResult& m) {
+  return std::any_of(m.normal_speed_histogram.begin(), m.normal_speed_histogram.end(),
+                     [](const risk::SampledBin& b) { return b.estimate.mean > 0.0; });
+}
+
 // the Monte Carlo estimate (docs/store.md §10): every number with its interval
 std::string monte_carlo_section(const ReportData& d) {
   if (!d.monte_carlo) return "";
@@ -156,6 +163,13 @@ std::string monte_carlo_section(const ReportData& d) {
   std::vector<std::vector<std::string>> failures;
   for (const risk::SampledContribution& c : m.by_failure) failures.push_back(row(c.label, c.estimate));
   out += table(head, failures);
+  if (has_sampled_bins(m)) {
+    out += "<p class=\"note\">Normal-speed histogram of the estimate: each bin with a seen event, its 95 % interval "
+           "as an error bar (a bin with none has only the upper bound of the rule of three, not drawn).</p>\n";
+    out += chart_div(kMonteCarloHistogramId);
+  } else {
+    out += "<p class=\"note\">No counted event among the sampled runs: no histogram bin to draw.</p>\n";
+  }
   std::vector<std::vector<std::string>> bins;
   for (const risk::SampledBin& b : m.normal_speed_histogram)
     if (b.estimate.mean > 0.0) bins.push_back(row(fmt::format("v_n in [{:.1f}, {:.1f}) m/s", b.lower_mps, b.upper_mps), b.estimate));
@@ -231,6 +245,7 @@ std::string render_html_report(const ReportData& d, const ChartLibraries& lib) {
   const std::optional<ChartSpec> exceedance = exceedance_chart(d.result);
   if (exceedance) charts.push_back(*exceedance);
   charts.push_back(rounds_chart(d.rounds, d.result));
+  if (d.monte_carlo && has_sampled_bins(*d.monte_carlo)) charts.push_back(monte_carlo_histogram_chart(*d.monte_carlo));
   // the charts' axis and tooltip titles say "per approach"; a departure's are per departure
   // (the specs carry no user text that could contain the phrase: numbers, fixed names)
   if (d.operation != "approach") {

@@ -12,7 +12,8 @@
 // (shaft speed and telegraph, rudder angle and order, tug forces and directions, hawser
 // tension, distance to the facility: the source paper's Figures 12 and 15), contributions,
 // sensitivity tornado (elasticities), impact-energy exceedance, P by refinement round, the
-// Monte Carlo estimate of a sampled campaign (tables), the table of colliding and
+// Monte Carlo estimate of a sampled campaign (tables, and its normal-speed histogram with
+// the 95 % interval of each bin as an error bar), the table of colliding and
 // near-miss runs, the input files. Every chart is a <div
 // class="chart" id="chart-..."> (kChartIds) that vega-embed fills with an <svg>.
 //
@@ -106,6 +107,10 @@ inline constexpr std::array<const char*, 14> kChartIds{
     "chart-trace-telegraph", "chart-trace-rudder",    "chart-trace-tug-force", "chart-trace-tug-direction",
     "chart-trace-hawser",    "chart-trace-distance",  "chart-contributions", "chart-tornado",
     "chart-exceedance",      "chart-rounds"};
+
+/// The container of the Monte Carlo histogram with its error bars (a sampled campaign's page
+/// only, in its section "Monte Carlo inside the cells").
+inline constexpr const char* kMonteCarloHistogramId = "chart-monte-carlo-histogram";
 
 /// The run whose traces the report shows by default: the collision with the greatest
 /// impact energy, or, without collisions, the near miss with the greatest energy at its

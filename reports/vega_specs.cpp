@@ -49,6 +49,52 @@ ChartSpec histogram_chart(const risk::RiskResult& r) {
   return {"chart-histogram", fill(spec, {{"@BINS@", rows(data)}})};
 }
 
+ChartSpec monte_carlo_histogram_chart(const risk::SampledResult& m) {
+  std::vector<JsonObject> data;
+  for (const risk::SampledBin& b : m.normal_speed_histogram)
+    if (b.estimate.mean > 0.0)
+      data.push_back(JsonObject()
+                         .add("lower_mps", b.lower_mps)
+                         .add("upper_mps", b.upper_mps)
+                         .add("middle_mps", 0.5 * (b.lower_mps + b.upper_mps))
+                         .add("probability", b.estimate.mean)
+                         .add("standard_error", b.estimate.standard_error)
+                         .add("lower95", b.estimate.lower95)
+                         .add("upper95", b.estimate.upper95));
+  const std::string spec = std::string("{") + kSchema + R"json(,
+  "datasets": {"bins": @BINS@}, "data": {"name": "bins"},
+  "width": 640, "height": 200,
+  "layer": [
+    {"mark": {"type": "bar", "color": "#c0392b", "opacity": 0.75},
+     "encoding": {
+       "x": {"field": "lower_mps", "type": "quantitative", "bin": {"binned": true, "step": 0.1},
+             "scale": {"domain": [0, 3]}, "title": "Normal speed at impact or domain entry [m/s]"},
+       "x2": {"field": "upper_mps"},
+       "y": {"field": "probability", "type": "quantitative", "title": "Probability per approach [-]",
+             "axis": {"labelExpr": "datum.value === 0 ? '0' : format(datum.value, '.2~e')"}},
+       "tooltip": [{"field": "lower_mps", "title": "from [m/s]"}, {"field": "upper_mps", "title": "to [m/s]"},
+                   {"field": "probability", "title": "estimate per approach [-]", "format": ".3~e"},
+                   {"field": "standard_error", "title": "standard error [-]", "format": ".3~e"},
+                   {"field": "lower95", "title": "95 % interval from [-]", "format": ".3~e"},
+                   {"field": "upper95", "title": "95 % interval to [-]", "format": ".3~e"}]}},
+    {"mark": {"type": "rule", "color": "#222222", "strokeWidth": 1.5},
+     "encoding": {
+       "x": {"field": "middle_mps", "type": "quantitative"},
+       "y": {"field": "lower95", "type": "quantitative"},
+       "y2": {"field": "upper95"}}},
+    {"mark": {"type": "tick", "color": "#222222", "orient": "horizontal", "size": 10},
+     "encoding": {
+       "x": {"field": "middle_mps", "type": "quantitative"},
+       "y": {"field": "upper95", "type": "quantitative"}}},
+    {"mark": {"type": "tick", "color": "#222222", "orient": "horizontal", "size": 10},
+     "encoding": {
+       "x": {"field": "middle_mps", "type": "quantitative"},
+       "y": {"field": "lower95", "type": "quantitative"}}}
+  ]
+})json";
+  return {kMonteCarloHistogramId, fill(spec, {{"@BINS@", rows(data)}})};
+}
+
 ChartSpec contributions_chart(const risk::RiskResult& r) {
   std::vector<JsonObject> data;
   const auto add = [&](const std::vector<risk::Contribution>& list, const char* group) {

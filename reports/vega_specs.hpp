@@ -25,6 +25,12 @@ struct ChartSpec {
 /// Collision-velocity histograms, normal component and total speed, one row each.
 ChartSpec histogram_chart(const risk::RiskResult& r);
 
+/// The Monte Carlo estimate of the normal-speed histogram of a sampled campaign (docs/store.md
+/// §10): a bar per bin with P̂ > 0 and its 95 % interval drawn as an error bar over it
+/// (bins where nothing was seen have only a rule-of-three upper bound, left to the table).
+/// Its container is kMonteCarloHistogramId.
+ChartSpec monte_carlo_histogram_chart(const risk::SampledResult& m);
+
 /// Plan view of the facility, its domain and the tracks of d.runs. zoom: only the
 /// surroundings of the domain (tracks clipped), else the extent of all tracks.
 ChartSpec plan_chart(const ReportData& d, bool zoom);

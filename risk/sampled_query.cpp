@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "engine/failure.hpp"
 #include "risk/query.hpp"
@@ -50,15 +51,20 @@ Estimate estimate_of(const SampledTable& t, const std::vector<const SampledRiskC
     return estimate_independent({s}, max_ratio);
   }
   const auto S = static_cast<std::size_t>(strata);
+  // y times the Case's likelihood ratio: 1 as sampled (so nothing changes, bit for bit),
+  // the position factor of a what-if (reweight_sampled); the zero-event bound takes the
+  // largest ratio in scope, as importance sampling's does
+  double max_ratio = 1.0;
   if (t.method == SamplingMethod::kPlain) {
     std::vector<StratumSums> s(S);
     for (const SampledRiskCase* c : used) {
       if (!scope(*c)) continue;
       StratumSums& x = s[static_cast<std::size_t>(c->stratum)];
       x.weight = c->stratum_weight;
-      x.add(y(*c));
+      x.add(y(*c) * c->likelihood_ratio);
+      max_ratio = std::max(max_ratio, c->likelihood_ratio);
     }
-    return estimate_independent(s);
+    return estimate_independent(s, max_ratio);
   }
   // replicates: per replicate, Σ_s W_s ȳ_{s,r}
   std::vector<double> sum(static_cast<std::size_t>(replicates) * S, 0.0), weight(S, 0.0);
@@ -66,7 +72,8 @@ Estimate estimate_of(const SampledTable& t, const std::vector<const SampledRiskC
   for (const SampledRiskCase* c : used) {
     if (!scope(*c)) continue;
     const std::size_t k = static_cast<std::size_t>(c->replicate) * S + static_cast<std::size_t>(c->stratum);
-    sum[k] += y(*c);
+    sum[k] += y(*c) * c->likelihood_ratio;
+    max_ratio = std::max(max_ratio, c->likelihood_ratio);
     ++n[k];
     ++n_stratum[static_cast<std::size_t>(c->stratum)];
     weight[static_cast<std::size_t>(c->stratum)] = c->stratum_weight;
@@ -77,7 +84,7 @@ Estimate estimate_of(const SampledTable& t, const std::vector<const SampledRiskC
       if (n[r * S + s] > 0) means[r] += weight[s] * sum[r * S + s] / static_cast<double>(n[r * S + s]);
   double zero_bound = 0.0;
   for (std::size_t s = 0; s < S; ++s)
-    if (n_stratum[s] > 0) zero_bound += weight[s] * 3.0 / static_cast<double>(n_stratum[s]);
+    if (n_stratum[s] > 0) zero_bound += weight[s] * 3.0 / static_cast<double>(n_stratum[s]) * max_ratio;
   return estimate_replicates(means, static_cast<std::int64_t>(used.size()), zero_bound);
 }
 
@@ -175,6 +182,77 @@ bool reweight_failures(SampledTable& t, const std::vector<double>& probability) 
     else c.stratum_weight *= k;
   }
   t.failure_probability = probability;
+  return true;
+}
+
+namespace {
+
+// new / old, 1 when equal (so an untouched probability changes no bit); NaN when old is 0
+// and new is not: nothing was sampled with a weight to scale
+double factor(double after, double before) {
+  if (after == before) return 1.0;
+  return before > 0.0 ? after / before : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
+bool reweight_sampled(SampledTable& t, const RiskTable& before, const RiskTable& after) {
+  if (before.cells.size() != after.cells.size() || before.failures.size() != after.failures.size()) return false;
+  // the grid failure of each of t's failures, by type
+  std::vector<std::size_t> grid_failure;
+  for (const engine::FailureType f : t.failures) {
+    std::size_t g = 0;
+    while (g < before.failures.size() && before.failures[g].type != f) ++g;
+    if (g == before.failures.size() || after.failures[g].type != f ||
+        before.failures[g].position_probability.size() != after.failures[g].position_probability.size())
+      return false;
+    grid_failure.push_back(g);
+  }
+  double old_none = 1.0, new_none = 1.0;
+  for (std::size_t g = 0; g < before.failures.size(); ++g) {
+    old_none -= before.failures[g].probability;
+    new_none -= after.failures[g].probability;
+  }
+  const double none_factor = factor(new_none, old_none);
+  // every Case's two factors first: t is changed only when all are defined
+  std::vector<double> stratum_factor(t.cases.size()), position_factor(t.cases.size());
+  for (std::size_t i = 0; i < t.cases.size(); ++i) {
+    const SampledRiskCase& c = t.cases[i];
+    double cell = 1.0, failure = none_factor, position = 1.0;
+    if (c.cell >= 0 && static_cast<std::size_t>(c.cell) < before.cells.size()) {
+      cell = factor(after.cells[static_cast<std::size_t>(c.cell)].probability,
+                    before.cells[static_cast<std::size_t>(c.cell)].probability);
+    } else {
+      for (std::size_t e = 0; e < before.cells.size(); ++e)
+        if (before.cells[e].probability != after.cells[e].probability) return false;  // a cell changed: c's is needed
+    }
+    if (c.failure >= 0) {
+      if (static_cast<std::size_t>(c.failure) >= grid_failure.size()) return false;
+      const RiskFailure& b = before.failures[grid_failure[static_cast<std::size_t>(c.failure)]];
+      const RiskFailure& a = after.failures[grid_failure[static_cast<std::size_t>(c.failure)]];
+      failure = factor(a.probability, b.probability);
+      if (c.position >= 0 && static_cast<std::size_t>(c.position) < b.position_probability.size()) {
+        position = factor(a.position_probability[static_cast<std::size_t>(c.position)],
+                          b.position_probability[static_cast<std::size_t>(c.position)]);
+      } else if (a.position_probability != b.position_probability) {
+        return false;  // a position changed: c's is needed
+      }
+    }
+    if (std::isnan(cell) || std::isnan(failure) || std::isnan(position)) return false;
+    stratum_factor[i] = cell * failure;
+    position_factor[i] = position;
+  }
+  for (std::size_t i = 0; i < t.cases.size(); ++i) {
+    SampledRiskCase& c = t.cases[i];
+    if (t.method == SamplingMethod::kImportance) {
+      if (stratum_factor[i] != 1.0) c.likelihood_ratio *= stratum_factor[i];
+    } else if (stratum_factor[i] != 1.0) {
+      c.stratum_weight *= stratum_factor[i];
+    }
+    if (position_factor[i] != 1.0) c.likelihood_ratio *= position_factor[i];
+  }
+  if (t.failure_probability.size() == t.failures.size())
+    for (std::size_t f = 0; f < t.failures.size(); ++f) t.failure_probability[f] = after.failures[grid_failure[f]].probability;
   return true;
 }
 

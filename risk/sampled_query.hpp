@@ -21,6 +21,7 @@
 #include "engine/approach.hpp"
 #include "engine/failure.hpp"
 #include "risk/estimator.hpp"
+#include "risk/query.hpp"
 #include "risk/sampling.hpp"
 
 namespace offrisk::risk {
@@ -34,6 +35,10 @@ struct SampledRiskCase {
   engine::RunStatus status = engine::RunStatus::kTimeout;
   bool has_outcome = false;
   double normal_speed_mps = std::numeric_limits<double>::quiet_NaN();  ///< of a collision or near miss
+  /// The atom it fell in, for what-ifs on cells and positions (reweight_sampled): its grid
+  /// cell as an index into the grid RiskTable's cells, and its failure's campaign position
+  /// interval (index into RiskFailure's positions); -1: not read, or the reference run.
+  std::int32_t cell = -1, position = -1;
 };
 
 struct SampledTable {
@@ -81,5 +86,26 @@ SampledResult evaluate_sampled(const SampledTable& t, bool near_miss_counts = tr
 /// probability 0 has no weight to scale: its strata were sampled with W = 0 and their p_e
 /// is not known from t) or p' has the wrong size.
 bool reweight_failures(SampledTable& t, const std::vector<double>& probability);
+
+/// What-if on any probability of the grid's tables (docs/store.md §8 and §10): `before` is
+/// the grid's RiskTable as stored, `after` the same table with the overrides applied
+/// (risk::apply_overrides, renormalisation included), so every --set path works. A Case of
+/// cell e, failure f and position interval k has nominal probability density
+/// p_e p_f p_k|f / |box| (reference: p_e (1 − Σ p_f) / |box|), and the within-atom law is
+/// uniform under both tables (the boxes and intervals are unchanged), so the density ratio
+/// of the new law to the old one is exactly
+///     λ = (p'_e / p_e) (p'_f / p_f) (p'_k|f / p_k|f)     (reference: (1 − Σ p'_f)/(1 − Σ p_f))
+/// and E'[I] = E[λ I] (a change of measure). Stratified designs: the cell and failure
+/// factors are constant over a stratum, so W_s scales by them exactly (as reweight_failures);
+/// the position factor varies within the stratum (its intervals share one stratum) and
+/// multiplies the Case's likelihood_ratio, which every estimator multiplies y by: the
+/// estimate stays unbiased and its standard error is that of the re-weighted values.
+/// Importance sampling: λ multiplies L = π/q (π' = λ π). A factor 1 is applied as nothing, so
+/// an override that changes nothing changes no bit. Needs every Case's cell (and, for a
+/// position override, position) read (db::read_sampled_atoms): returns false, and leaves t
+/// as it was, when one is missing where a factor is not 1, when a factor has a zero
+/// denominator (a cell, failure, position or the reference run of probability 0 set
+/// above 0: its samples carry no weight to scale), or when the tables do not match t.
+bool reweight_sampled(SampledTable& t, const RiskTable& before, const RiskTable& after);
 
 }  // namespace offrisk::risk

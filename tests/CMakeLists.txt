@@ -60,6 +60,7 @@ offrisk_test(offrisk_risk_tests
   risk_query_test.cpp
   risk_refine_test.cpp
   risk_sampled_matrix_test.cpp
+  risk_sampled_what_if_test.cpp
   risk_sampling_test.cpp
   risk_scheduler_test.cpp
   risk_what_if_test.cpp
@@ -141,6 +142,12 @@ foreach(mode charts hostile compare)
                    $<TARGET_FILE:offrisk_make_report_store> ${CMAKE_CURRENT_BINARY_DIR}/report_browser_${mode} ${mode})
   set_tests_properties(${_name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS browser)
 endforeach()
+add_test(NAME "report: a sampled campaign's page draws its Monte Carlo histogram with error bars in headless Chromium, no console error"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh $<TARGET_FILE:offrisk>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/small_sampled_campaign.toml ${CMAKE_CURRENT_BINARY_DIR}/report_browser_sampled
+                 sampled)
+set_tests_properties("report: a sampled campaign's page draws its Monte Carlo histogram with error bars in headless Chromium, no console error"
+                     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS browser)
 
 # the rule above, checked: an invocation whose filter matches no test case must fail
 add_test(NAME "ctest: a doctest filter that matches no test case fails, it does not pass having run nothing"

@@ -15,6 +15,10 @@
 # compare: `offrisk compare` of two such stores (the second hostile), labelled with markup
 #          that would run script and with a spec token (@ROWS@): its three charts drawn, no
 #          error, the labels shown as text and nothing of them ran.
+# sampled: MAKE_STORE is a sampled campaign file instead (tests/data/small_sampled_campaign.toml):
+#          `offrisk run` makes its store, and the report's Monte Carlo histogram with its
+#          error bars (chart-monte-carlo-histogram) is drawn beside every other chart, with
+#          no error.
 # Exit 77 (ctest's SKIP_RETURN_CODE) only when chromium is not installed.
 set -euo pipefail
 offrisk=$1 make_store=$2 work=$3 mode=$4
@@ -25,7 +29,9 @@ mkdir -p "$work"
 fail() { echo "FAIL ($mode): $*" >&2; exit 1; }
 source "$(dirname "$0")/browser_page.sh"
 
-if [[ $mode == hostile ]]; then "$make_store" "$work/store.db" --hostile; else "$make_store" "$work/store.db"; fi
+if [[ $mode == sampled ]]; then
+  "$offrisk" run "$make_store" --db "$work/store.db" --threads 2 >"$work/run.out" || fail "offrisk run failed"
+elif [[ $mode == hostile ]]; then "$make_store" "$work/store.db" --hostile; else "$make_store" "$work/store.db"; fi
 if [[ $mode == compare ]]; then
   "$make_store" "$work/store2.db" --hostile
   label1='baseline @ROWS@ <img src=x onerror="document.documentElement.setAttribute(&quot;data-pwned&quot;,&quot;img&quot;)">'
@@ -46,6 +52,11 @@ if [[ $mode == charts ]]; then
     grep -qE "id=\"$id\"[^>]*data-rendered=\"true\"[^>]*>(<[^>]*>)*<svg" "$dom" || fail "chart $id was not drawn"
   done
   grep -q '<td class="num">0.00075</td>' "$dom" || fail "P is not 7.5e-4 per approach"
+elif [[ $mode == sampled ]]; then
+  for id in chart-histogram chart-contributions chart-tornado chart-rounds chart-monte-carlo-histogram; do
+    grep -qE "id=\"$id\"[^>]*data-rendered=\"true\"[^>]*>(<[^>]*>)*<svg" "$dom" || fail "chart $id was not drawn"
+  done
+  grep -q '<h2 id="monte-carlo">Monte Carlo inside the cells</h2>' "$dom" || fail "no Monte Carlo section"
 elif [[ $mode == compare ]]; then
   for id in chart-compare-probability chart-compare-contributions chart-compare-histogram; do
     grep -qE "id=\"$id\"[^>]*data-rendered=\"true\"[^>]*>(<[^>]*>)*<svg" "$dom" || fail "chart $id was not drawn"

@@ -177,6 +177,24 @@ TEST_SUITE("reports/html_report") {
     CHECK(html.find("P, near misses resolved") != std::string::npos);
   }
 
+  TEST_CASE("a sampled campaign's page draws each histogram bin's estimate with its 95 % interval as an error bar") {
+    ReportData d = data();
+    risk::SampledResult m;
+    for (int b = 0; b < risk::kHistogramBins; ++b) m.normal_speed_histogram.push_back({b / 10.0, (b + 1) / 10.0, {}});
+    d.monte_carlo = m;  // nothing seen: no chart, and the page says why
+    std::string html = reports::render_html_report(d, kFakeLibraries);
+    CHECK(html.find(std::string("id=\"") + reports::kMonteCarloHistogramId) == std::string::npos);
+    CHECK(html.find("no histogram bin to draw") != std::string::npos);
+    d.monte_carlo->normal_speed_histogram[3].estimate = {2.5e-5, 1e-5, 0.54e-5, 4.46e-5, 400, 0};
+    html = reports::render_html_report(d, kFakeLibraries);
+    CHECK(count(html, std::string("<div class=\"chart\" id=\"") + reports::kMonteCarloHistogramId + "\">") == 1);
+    CHECK(count(html, std::string("\"") + reports::kMonteCarloHistogramId + "\": {") == 1);
+    // its data: the bin with its interval, the error bar a rule from lower95 to upper95
+    CHECK(html.find("\"lower95\": 5.4e-06, \"upper95\": 4.46e-05") != std::string::npos);
+    CHECK(html.find("\"y\": {\"field\": \"lower95\", \"type\": \"quantitative\"},\n       \"y2\": {\"field\": \"upper95\"}") !=
+          std::string::npos);
+  }
+
   TEST_CASE("a departure campaign's page gives its probabilities per departure, never per approach") {
     ReportData d = data();
     d.operation = "departure";

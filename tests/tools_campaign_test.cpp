@@ -251,6 +251,70 @@ TEST_SUITE("tools/campaign") {
     CHECK(contains(swept.out, "\"monte_carlo\": [{\"value\": 0, \"estimate\": "));
   }
 
+  TEST_CASE("a sampled store's what-ifs on positions and sectors re-weight its estimate exactly, and export and report carry the intervals") {
+    const TempFile store("sampled_what_if");
+    REQUIRE(run_offrisk({"run", kSampled, "--db", store.path, "--threads", "2"}).status == 0);
+    const Run base = run_offrisk({"query", store.path, "--json"});
+    REQUIRE(base.status == 0);
+    // the "monte_carlo" object of a query's JSON (the near misses' resolution follows it
+    // only without --set)
+    const auto monte_carlo = [](const std::string& json) {
+      const std::size_t at = json.find("\"monte_carlo\": ");
+      const std::size_t end = json.find(", \"near_miss_resolution\"");
+      return at == std::string::npos ? std::string() : json.substr(at, (end == std::string::npos ? json.rfind('}') : end) - at);
+    };
+    // the numbers after each "estimate": in text
+    const auto estimates = [](const std::string& text) {
+      std::vector<double> out;
+      for (std::size_t at = text.find("\"estimate\": "); at != std::string::npos; at = text.find("\"estimate\": ", at + 1))
+        out.push_back(std::stod(text.substr(at + 12)));
+      return out;
+    };
+    const std::string mc = monte_carlo(base.out);
+    REQUIRE_FALSE(mc.empty());
+    // a position or a sector set to the value it has changes no bit of the estimate
+    for (const char* same : {"failure.engine.position[0]=0.5", "climate.wind[1]=0.5"}) {
+      CAPTURE(same);
+      const Run q = run_offrisk({"query", store.path, "--set", same, "--json"});
+      REQUIRE(q.status == 0);
+      CHECK(monte_carlo(q.out) == mc);
+    }
+    // P is affine in p_0|f with p_1|f = 1 − p_0|f (every Case's ratio is): the middle of a
+    // sweep is the mean of its ends, and its end at 0.5 is the stored estimate
+    const Run swept = run_offrisk({"query", store.path, "--sweep", "failure.engine.position[0]=0:0.5:3", "--renormalise",
+                                   "--json"});
+    REQUIRE(swept.status == 0);
+    const std::vector<double> p = estimates(swept.out.substr(swept.out.find("\"monte_carlo\": [")));
+    REQUIRE(p.size() == 3);
+    CHECK(p[2] == estimates(mc).front());
+    CHECK(p[1] == doctest::Approx(0.5 * (p[0] + p[2])).epsilon(1e-12));
+    // a sector moved: the estimate is given, re-weighted
+    const Run wind = run_offrisk({"query", store.path, "--set", "climate.wind[0]=0.9", "--renormalise", "--json"});
+    REQUIRE(wind.status == 0);
+    CHECK_FALSE(monte_carlo(wind.out).empty());
+    CHECK(monte_carlo(wind.out) != mc);
+    // export: the estimates with their intervals beside the tables, P as query gives it
+    const std::string dir = store.path + ".csv.d";
+    const Run exported = run_offrisk({"export", store.path, "--dir", dir});
+    REQUIRE(exported.status == 0);
+    const std::string csv = slurp(dir + "/monte_carlo_estimate.csv");
+    CHECK(csv.rfind("near_miss_counts,quantity,label,lower_mps,upper_mps,estimate,standard_error,lower95,upper95,cov,"
+                    "samples,replicates\r\n", 0) == 0);
+    const std::string p_row = "\r\nyes,probability_per_approach,,,,";
+    const std::size_t row = csv.find(p_row);
+    REQUIRE(row != std::string::npos);
+    CHECK(std::stod(csv.substr(row + p_row.size())) == doctest::Approx(estimates(mc).front()).epsilon(1e-15));
+    CHECK(contains(csv, "\r\nno,collisions_only,,,,"));
+    CHECK(contains(csv, "\r\nyes,normal_speed_histogram,,0.10000000000000001,0.20000000000000001,"));
+    CHECK(contains(csv, "\r\n,near_misses_resolved,,,,"));
+    std::filesystem::remove_all(dir);
+    // the report draws the estimate's histogram with its error bars
+    const std::string html = store.path + ".html";
+    REQUIRE(run_offrisk({"report", store.path, "--html", html}).status == 0);
+    CHECK(contains(slurp(html), "<div class=\"chart\" id=\"chart-monte-carlo-histogram\">"));
+    std::filesystem::remove(html);
+  }
+
 #ifdef OFFRISK_MPIRUN
   TEST_CASE("two MPI ranks store a sampled campaign's outcomes and samples of a one-thread run, bit for bit") {
     const TempFile one("sampled_one_thread"), mpi("sampled_mpi");

@@ -98,27 +98,37 @@ void run_offloading_query(const QueryCommandOptions& o) {
   std::fputs(out.c_str(), stdout);
 }
 
-// A sampled campaign (docs/store.md §10): its Monte Carlo estimate added to the grid's
-// answer `out`, and the grid's near misses three ways. --set on failure probabilities
-// re-weights the estimate exactly (risk::reweight_failures); another override leaves it out
-// (the sampled positions and cells would need a likelihood ratio per Case: not yet), and so
-// does a failure of probability 0 set above 0. The near misses' weights are the store's
-// (leaf_case), so they are left out under any --set.
-std::string with_monte_carlo(StoreQuery& s, const QueryCommandOptions& o, const risk::QueryOptions& q,
-                             const std::vector<risk::Override>& overrides, const risk::RiskResult& r, std::string out) {
-  const bool failures_only = std::all_of(overrides.begin(), overrides.end(), [](const risk::Override& x) {
-    return x.target == risk::Override::Target::kFailure;
-  });
-  if (!failures_only || db::count_sampled_cases(*s.store) == 0) return out;
+// The sampled Cases of a store under the overrides that made `after` from the grid's table
+// `before` (docs/store.md §10): re-weighted exactly (risk::reweight_sampled), every --set
+// path alike; a what-if on cells or positions needs each Case's atom, read only then.
+// nullopt when a probability of 0 was set above 0 (its samples carry no weight to scale).
+std::optional<risk::SampledTable> sampled_under(StoreQuery& s, const QueryCommandOptions& o,
+                                                const std::vector<risk::Override>& overrides,
+                                                const risk::RiskTable& before, const risk::RiskTable& after) {
   const auto campaign = db::read_campaign(*s.store);
-  risk::SampledTable sampled = db::read_sampled_table(*s.store, o.campaign_id.value_or(campaign->campaign_id));
-  std::vector<double> p_f;
-  for (const engine::FailureType f : sampled.failures)
-    for (const risk::RiskFailure& x : s.table.failures)
-      if (x.type == f) p_f.push_back(x.probability);
-  if (!overrides.empty() && !risk::reweight_failures(sampled, p_f))
-    return o.json ? out : out + "Monte Carlo inside the cells: not re-weighted (a failure of probability 0 was set above 0)\n";
-  const risk::SampledResult mc = risk::evaluate_sampled(sampled, q.near_miss_counts);
+  risk::SampledTable t = db::read_sampled_table(*s.store, o.campaign_id.value_or(campaign->campaign_id));
+  if (overrides.empty()) return t;
+  const bool atoms = std::any_of(overrides.begin(), overrides.end(), [](const risk::Override& x) {
+    return x.target != risk::Override::Target::kFailure;
+  });
+  if (atoms) db::read_sampled_atoms(*s.store, before, t);
+  if (!risk::reweight_sampled(t, before, after)) return std::nullopt;
+  return t;
+}
+
+// A sampled campaign (docs/store.md §10): its Monte Carlo estimate added to the grid's
+// answer `out` (the grid's table `before` the overrides, s.table after them), and the
+// grid's near misses three ways. Any --set re-weights the estimate exactly (sampled_under).
+// The near misses' weights are the store's (leaf_case), so their resolution is left out
+// under any --set.
+std::string with_monte_carlo(StoreQuery& s, const QueryCommandOptions& o, const risk::QueryOptions& q,
+                             const std::vector<risk::Override>& overrides, const risk::RiskTable& before,
+                             const risk::RiskResult& r, std::string out) {
+  if (db::count_sampled_cases(*s.store) == 0) return out;
+  const std::optional<risk::SampledTable> sampled = sampled_under(s, o, overrides, before, s.table);
+  if (!sampled)
+    return o.json ? out : out + "Monte Carlo inside the cells: not re-weighted (a probability of 0 was set above 0)\n";
+  const risk::SampledResult mc = risk::evaluate_sampled(*sampled, q.near_miss_counts);
   out = o.json ? reports::with_member(out, "monte_carlo", reports::sampled_json(mc)) : out + reports::sampled_text(mc);
   if (!overrides.empty()) return out;
   const double with_rule = q.near_miss_counts ? r.probability_per_approach
@@ -131,34 +141,29 @@ std::string with_monte_carlo(StoreQuery& s, const QueryCommandOptions& o, const 
                 : out + reports::near_miss_text(nm);
 }
 
-// A sweep of a failure probability on a sampled campaign: the Monte Carlo P at each value,
-// re-weighted exactly as --set does (risk::reweight_failures), added to the grid's sweep
-// `out`; any other sweep or override leaves it out.
+// A sweep on a sampled campaign: the Monte Carlo P with its interval at each value of any
+// swept path (an interval band), re-weighted exactly as --set does, added to the grid's
+// sweep `out`; left out when a point cannot be re-weighted.
 std::string with_monte_carlo_sweep(StoreQuery& s, const QueryCommandOptions& o, const risk::QueryOptions& q,
                                    const std::vector<risk::Override>& overrides, const risk::Sweep& sweep,
-                                   std::string out) {
-  const auto failure = [](const risk::Override& x) { return x.target == risk::Override::Target::kFailure; };
-  if (!failure(sweep.target) || !std::all_of(overrides.begin(), overrides.end(), failure) ||
-      db::count_sampled_cases(*s.store) == 0)
-    return out;
+                                   const risk::OverrideOptions& what_if, std::string out) {
+  if (db::count_sampled_cases(*s.store) == 0) return out;
+  std::vector<risk::Override> all = overrides;
+  all.push_back(sweep.target);
   const auto campaign = db::read_campaign(*s.store);
-  const risk::SampledTable sampled = db::read_sampled_table(*s.store, o.campaign_id.value_or(campaign->campaign_id));
-  // p_f of every failure with the fixed overrides, the swept one set per point
-  const auto probabilities = [&](double value) {
-    std::vector<double> p = sampled.failure_probability;
-    for (std::size_t f = 0; f < sampled.failures.size(); ++f) {
-      for (const risk::Override& x : overrides)
-        if (x.failure == sampled.failures[f]) p[f] = x.probability;
-      if (sweep.target.failure == sampled.failures[f]) p[f] = value;
-    }
-    return p;
-  };
+  risk::SampledTable base = db::read_sampled_table(*s.store, o.campaign_id.value_or(campaign->campaign_id));
+  if (std::any_of(all.begin(), all.end(),
+                  [](const risk::Override& x) { return x.target != risk::Override::Target::kFailure; }))
+    db::read_sampled_atoms(*s.store, s.table, base);
   std::vector<double> values;
   std::vector<risk::Estimate> estimates;
   for (int i = 0; i < sweep.points; ++i) {
-    risk::SampledTable t = sampled;
-    if (!risk::reweight_failures(t, probabilities(risk::sweep_value(sweep, i)))) return out;
-    values.push_back(risk::sweep_value(sweep, i));
+    all.back().probability = risk::sweep_value(sweep, i);
+    risk::RiskTable after = s.table;
+    risk::apply_overrides(after, all, what_if);  // risk::sweep has applied these without error
+    risk::SampledTable t = base;
+    if (!risk::reweight_sampled(t, s.table, after)) return out;
+    values.push_back(all.back().probability);
     estimates.push_back(risk::evaluate_sampled(t, q.near_miss_counts).probability);
   }
   if (!o.json) return out + reports::sampled_sweep_text(sweep.target.path, values, estimates);
@@ -192,12 +197,15 @@ void run_query(const QueryCommandOptions& o) {
       const std::vector<risk::SweepPoint> points = risk::sweep(s.table, overrides, *sweep, q, what_if);
       out = o.json ? reports::sweep_json(sweep->target.path, points) + "\n"
                    : reports::sweep_text(sweep->target.path, points);
-      out = with_monte_carlo_sweep(s, o, q, overrides, *sweep, out);
+      out = with_monte_carlo_sweep(s, o, q, overrides, *sweep, what_if, out);
     } else {
+      // the grid's table before the overrides, for a sampled estimate's factors
+      const risk::RiskTable before =
+          !overrides.empty() && db::count_sampled_cases(*s.store) > 0 ? s.table : risk::RiskTable{};
       const risk::RiskResult r = answer_query(s, overrides, q, what_if);
       out = o.json ? reports::risk_json(r, s.rounds)
                    : reports::risk_text(r, s.rounds, stored_kind(s) == "departure" ? "departure" : "approach");
-      out = with_monte_carlo(s, o, q, overrides, r, out);
+      out = with_monte_carlo(s, o, q, overrides, before, r, out);
       if (o.json) out += "\n";
     }
   } catch (const risk::OverrideError& e) {
