@@ -423,6 +423,14 @@ WHERE NOT EXISTS (SELECT 1 FROM environment_cell k WHERE k.parent_cell_id = c.ce
   AND NOT EXISTS (SELECT 1 FROM sample_case x WHERE x.case_key = c.case_key);
 )sql";
 
+// Version 7: the tug response lag as a sampled variable (risk/sampled_matrix.hpp u_9): the
+// factor a sampled Case's tugs' force time constants were multiplied by. A sampled Case
+// written before it ran with the tug files' constants: 1.
+constexpr const char* kVersion7 = R"sql(
+ALTER TABLE sample_case ADD COLUMN tug_time_constant_scale REAL NOT NULL DEFAULT 1.0
+  CHECK (tug_time_constant_scale > 0);  -- the factor on every tug's force time constant T [-]
+)sql";
+
 const std::vector<Migration> kMigrations = {
     {1, "campaign, inputs, probability tables, cases, outcomes, traces, rounds", kVersion1},
     {2, "refinement: cell boxes, position trees, unassessed probability per round, the leaf_case view", kVersion2},
@@ -430,6 +438,7 @@ const std::vector<Migration> kMigrations = {
     {4, "the static capability limit's search result: limit_result.capability_search_result", kVersion4},
     {5, "the conduct of a run: order counts, rudder at its limit, cross-track and speed errors in outcome", kVersion5},
     {6, "Monte Carlo inside the cells: sample_case, and leaf_case without the sampled Cases", kVersion6},
+    {7, "the tug response lag sampled: sample_case.tug_time_constant_scale", kVersion7},
 };
 
 }  // namespace

@@ -124,6 +124,21 @@ std::uint64_t case_key(std::uint64_t inputs, const scenarios::Campaign& c, const
   return h;
 }
 
+std::uint64_t case_key(std::uint64_t inputs, const scenarios::Campaign& c, const engine::ApproachCase& run,
+                       double tug_time_constant_scale) {
+  const std::uint64_t h = case_key(inputs, c, run);
+  if (tug_time_constant_scale == 1.0) return h;
+  return fnv1a(h, fmt::format("tug_T_scale={:.17g};", tug_time_constant_scale));
+}
+
+const engine::ApproachModel& model_of(const scenarios::Campaign& c, const RunCase& rc,
+                                      std::optional<engine::ApproachModel>& copy) {
+  if (rc.tug_time_constant_scale == 1.0) return c.base.model;
+  copy = c.base.model;
+  for (engine::Tug& t : copy->tugs) t.time_constant *= rc.tug_time_constant_scale;
+  return *copy;
+}
+
 std::string key_text(std::uint64_t key) { return fmt::format("{:016x}", key); }
 
 }  // namespace offrisk::risk

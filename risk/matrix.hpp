@@ -6,6 +6,7 @@
 // Computation only: no files, no database (docs/architecture.md §3).
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -40,6 +41,10 @@ struct RunCase {
   /// A sampled Case's delays (risk/sampled_matrix.hpp) [s]; < 0: the campaign's
   /// [failure_parameters] (every grid Case).
   double human_delay = -1.0, detection_delay = -1.0;
+  /// A sampled Case's factor on every tug's force time constant T (engine/tug.hpp's lag)
+  /// [-]; 1: the tug files' T (every grid Case). The engine case has no place for it: it
+  /// changes the model (model_of), and the key (case_key with it).
+  double tug_time_constant_scale = 1.0;
 };
 
 struct Matrix {
@@ -53,6 +58,13 @@ Matrix expand_matrix(const scenarios::Campaign& c);
 
 /// The fully specified engine case of one matrix entry.
 engine::ApproachCase make_case(const scenarios::Campaign& c, const EnvironmentCell& cell, const RunCase& rc);
+
+/// The model a Case runs with: the campaign's, or a copy with every tug's time constant
+/// multiplied by rc.tug_time_constant_scale when that is not 1 (the mooring master's design
+/// stays the campaign's: he plans with the tugs he expects, assumption). `copy` holds the
+/// copy; the result points at it or at c.base.model.
+const engine::ApproachModel& model_of(const scenarios::Campaign& c, const RunCase& rc,
+                                      std::optional<engine::ApproachModel>& copy);
 
 /// FNV-1a, 64 bit (Fowler, Noll & Vo): h after the bytes of s. Simple, stable, and enough
 /// to tell cases apart; the case keys and the weather-window job keys (risk/limits.hpp).
@@ -74,6 +86,11 @@ std::uint64_t case_key(const scenarios::Campaign& c, const engine::ApproachCase&
 std::uint64_t inputs_key(const scenarios::Campaign& c);
 /// case_key(c, run), with inputs = inputs_key(c) computed once for all the Cases.
 std::uint64_t case_key(std::uint64_t inputs, const scenarios::Campaign& c, const engine::ApproachCase& run);
+
+/// case_key(inputs, c, run) with a tug time-constant factor other than 1 added to the text
+/// hashed ("tug_T_scale=...;"); a factor of 1 leaves the key as it was.
+std::uint64_t case_key(std::uint64_t inputs, const scenarios::Campaign& c, const engine::ApproachCase& run,
+                       double tug_time_constant_scale);
 
 /// The key as 16 lowercase hex digits (the store's text form).
 std::string key_text(std::uint64_t key);

@@ -87,12 +87,14 @@ struct Builder {
       info.human_delay_s = c.failure_params.human_delay;
       info.detection_delay_s = c.failure_params.detection_delay;
     }
+    info.tug_time_constant_scale = lognormal(1.0, c.sampling->tug_time_constant_log_sd, u[9]);
+    run.tug_time_constant_scale = info.tug_time_constant_scale;
     info.grid_cell = e;
     info.failure = f;
     info.grid_key = grid.cases.at(grid_case.at({e, f, f >= 0 ? k : -1})).key;
     run.weight = info.stratum_weight * info.likelihood_ratio;
     out.matrix.cells.push_back(cell);
-    run.key = case_key(inputs, c, make_case(c, cell, run));
+    run.key = case_key(inputs, c, make_case(c, cell, run), run.tug_time_constant_scale);
     run.key = fnv1a(run.key, fmt::format("sample={};{};{};{};{};", method_name(out.method), c.seed, info.replicate,
                                          info.stratum, info.sample_index));
     out.matrix.cases.push_back(run);

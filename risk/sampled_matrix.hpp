@@ -15,8 +15,14 @@
 //             probability p_k|f, uniform within it (the inverse of that piecewise-uniform
 //             distribution function);
 //   u_7, u_8  the human and the detection delay: log-normal with the campaign's
-//             [failure_parameters] value as median and [sampling]'s log-sd (fixed when 0).
-// The reference run uses u_0..u_5 only.
+//             [failure_parameters] value as median and [sampling]'s log-sd (fixed when 0);
+//   u_9       the tug response lag: a factor s on every tug's force time constant T
+//             (engine/tug.hpp: dF/dt = (F* − F)/T, rate-limited), log-normal with median 1
+//             and [sampling]'s tug_time_constant_log_sd (1 when 0); one factor for all the
+//             tugs of a Case (assumption: the lag is the crews' and the day's, shared); the
+//             mooring master's design is not redone for it (risk/matrix.hpp model_of).
+// The reference run uses u_0..u_5 and u_9 only. Each dimension's values do not depend on
+// how many there are (risk/sampling.hpp), so u_9's addition changed no earlier Case.
 //
 // Order and keys. Cases come replicate by replicate (all strata of replicate 0, then 1, …),
 // so any prefix of whole replicates is an estimate on its own (`offrisk run --cov`). Each
@@ -60,6 +66,7 @@ struct SampleInfo {
   double wind_from_deg = 0, wind_speed_mps = 0, waves_from_deg = 0, hs_m = 0, current_towards_deg = 0,
          current_speed_mps = 0;
   double human_delay_s = 0, detection_delay_s = 0;
+  double tug_time_constant_scale = 1;  ///< the factor on every tug's time constant [-]
 };
 
 struct SampledMatrix {
@@ -73,7 +80,7 @@ struct SampledMatrix {
 };
 
 /// The number of sampled variables (dimensions of a Case's point).
-constexpr int kSampledDimensions = 9;
+constexpr int kSampledDimensions = 10;
 
 /// Stratum index of (cell e, failure f or -1) with F failure types.
 inline int stratum_of(int cell, int failure, int failures) noexcept { return cell * (1 + failures) + failure + 1; }

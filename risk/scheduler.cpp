@@ -12,7 +12,9 @@ CaseResult run_case(const scenarios::Campaign& c, const Matrix& m, std::size_t i
   CaseResult r;
   r.index = index;
   r.key = rc.key;
-  r.outcome = engine::simulate_approach(c.base.model, make_case(c, m.cells[static_cast<std::size_t>(rc.cell)], rc), &r.trace);
+  std::optional<engine::ApproachModel> copy;  // a sampled tug lag only
+  r.outcome = engine::simulate_approach(model_of(c, rc, copy), make_case(c, m.cells[static_cast<std::size_t>(rc.cell)], rc),
+                                        &r.trace);
   if (!r.outcome.near_miss && !r.outcome.collision) {
     r.trace.clear();
     r.trace.shrink_to_fit();

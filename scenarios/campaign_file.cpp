@@ -166,6 +166,7 @@ SamplingSpec read_sampling(Section& s) {
   const Range log_sd{0.0, 3.0, true, true};
   if (const auto v = s.optional_number("human_delay_log_sd", log_sd)) out.human_delay_log_sd = *v;
   if (const auto v = s.optional_number("detection_delay_log_sd", log_sd)) out.detection_delay_log_sd = *v;
+  if (const auto v = s.optional_number("tug_time_constant_log_sd", log_sd)) out.tug_time_constant_log_sd = *v;
   return out;
 }
 

@@ -76,6 +76,9 @@ struct SamplingSpec {
   double defensive_fraction = 0.2;   ///< importance only: α of the defensive mixture [-]
   double human_delay_log_sd = 0.0;   ///< σ of ln(human delay) [-]; 0: the fixed delay
   double detection_delay_log_sd = 0.0;  ///< σ of ln(detection delay) [-]; 0: fixed
+  /// σ of ln(s), s the factor on every tug's force time constant T (engine/tug.hpp) in a
+  /// Case, median 1 [-]; 0: the tug files' T.
+  double tug_time_constant_log_sd = 0.0;
 };
 
 /// One input file read for the campaign, verbatim (the store keeps it).

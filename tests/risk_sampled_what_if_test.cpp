@@ -1,14 +1,21 @@
 // What-ifs on a sampled campaign's estimate (risk::reweight_sampled, docs/store.md §8 and
-// §10) on hand-made tables whose answers are worked by hand.
+// §10) on hand-made tables whose answers are worked by hand, and the sampled tug response
+// lag (risk/sampled_matrix.hpp u_9, risk::model_of).
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
 
+#include "risk/matrix.hpp"
 #include "risk/query.hpp"
+#include "risk/sampled_matrix.hpp"
 #include "risk/sampled_query.hpp"
+#include "scenarios/campaign_file.hpp"
+#include "tests/support.hpp"
 
 using namespace offrisk;
+using offrisk::testing::source_path;
 
 namespace {
 
@@ -118,5 +125,45 @@ TEST_SUITE("risk/sampled what-if") {
     risk::RiskTable pf = grid();
     pf.failures[0].probability = 0.1;
     CHECK(risk::reweight_sampled(unread, grid(), pf));
+  }
+
+  TEST_CASE("a sampled tug lag multiplies every tug's time constant of its Case and enters its key, and with no spread nothing changes") {
+    scenarios::Campaign c = scenarios::load_campaign(source_path("tests/data/small_campaign.toml"));
+    c.sampling = scenarios::SamplingSpec{};
+    c.sampling->samples_per_stratum = 4;
+    c.sampling->replicates = 2;
+    c.sampling->human_delay_log_sd = 0.5;
+    const risk::Matrix m = risk::expand_matrix(c);
+    const risk::SampledMatrix fixed = risk::expand_sampled(c, m, {});
+    c.sampling->tug_time_constant_log_sd = 0.5;
+    const risk::SampledMatrix lagged = risk::expand_sampled(c, m, {});
+    REQUIRE(fixed.matrix.cases.size() == lagged.matrix.cases.size());
+    int above = 0;
+    for (std::size_t i = 0; i < fixed.matrix.cases.size(); ++i) {
+      CHECK(fixed.info[i].tug_time_constant_scale == 1.0);
+      const double s = lagged.info[i].tug_time_constant_scale;
+      CHECK(s > 0.0);
+      CHECK(lagged.matrix.cases[i].tug_time_constant_scale == s);
+      above += s > 1.0;
+      CHECK(lagged.matrix.cases[i].key != fixed.matrix.cases[i].key);
+      // the other variables are drawn from their own dimensions: the same values
+      CHECK(lagged.info[i].human_delay_s == fixed.info[i].human_delay_s);
+      CHECK(lagged.matrix.cases[i].at_distance == fixed.matrix.cases[i].at_distance);
+    }
+    // log-normal of median 1: about half above (256 Cases; 128 ± 3 sd of 8)
+    CHECK(above > 104);
+    CHECK(above < 152);
+    // the model: a factor of 1 is the campaign's own, another a copy with T scaled
+    REQUIRE_FALSE(c.base.model.tugs.empty());
+    std::optional<engine::ApproachModel> copy;
+    CHECK(&risk::model_of(c, fixed.matrix.cases[0], copy) == &c.base.model);
+    CHECK_FALSE(copy.has_value());
+    const risk::RunCase& rc = lagged.matrix.cases[0];
+    const engine::ApproachModel& scaled = risk::model_of(c, rc, copy);
+    REQUIRE(scaled.tugs.size() == c.base.model.tugs.size());
+    for (std::size_t k = 0; k < scaled.tugs.size(); ++k) {
+      CHECK(scaled.tugs[k].time_constant == c.base.model.tugs[k].time_constant * rc.tug_time_constant_scale);
+      CHECK(scaled.tugs[k].rate == c.base.model.tugs[k].rate);
+    }
   }
 }
