@@ -332,6 +332,27 @@ TEST_SUITE("tools/campaign") {
   }
 #endif
 
+#ifdef OFFRISK_MPIRUN
+  TEST_CASE("run --cov under two MPI ranks stops at whole replicates with the estimate of a one-process run") {
+    const std::string sobol = data_file("small_sobol_campaign.toml");  // 4 replicates of 32 Sobol' Cases
+    const TempFile one("sampled_cov_one"), mpi("sampled_cov_mpi");
+    const Run r1 = run_offrisk({"run", sobol, "--db", one.path, "--threads", "1", "--batch", "8", "--cov", "10", "--json"});
+    setenv("ASAN_OPTIONS", "detect_leaks=0", 1);  // OpenMPI keeps its allocations to exit
+    const Run rm = Child(OFFRISK_MPIRUN, {"--allow-run-as-root", "--oversubscribe", "--bind-to", "none", "-np", "2",
+                                         OFFRISK_BINARY, "run", sobol, "--db", mpi.path, "--threads", "1", "--batch", "5",
+                                         "--cov", "10", "--json"}).wait();
+    REQUIRE(r1.status == 0);
+    INFO(rm.err);
+    REQUIRE(rm.status == 0);
+    CHECK(contains(rm.out, "\"ranks\": 2"));
+    CHECK(contains(rm.out, "\"cov_target_reached\": true"));
+    CHECK(contains(rm.out, "\"sampled_runs_done\": 64,"));  // replicates 0 and 1, nothing of 2
+    CHECK(count(mpi.path, "SELECT count(*) FROM sample_case JOIN outcome USING (case_key)") == 64);
+    const auto estimate = [](const std::string& out) { return out.substr(out.find("\"monte_carlo\": ")); };
+    CHECK(estimate(rm.out) == estimate(r1.out));
+  }
+#endif
+
   TEST_CASE("run --cov stops the sampled runs at whole replicates once the CoV is at its target, and a rerun without it spends the budget") {
     const std::string sobol = data_file("small_sobol_campaign.toml");  // 4 replicates of 32 Sobol' Cases
     const Run matrix = run_offrisk({"matrix", sobol, "--json"});

@@ -154,13 +154,25 @@ void run_worker(const RunOptions& o, const scenarios::Campaign& c, const risk::M
   mpi::broadcast(flagged);
   mpi::broadcast(todo_sampled);
   const risk::SampledMatrix sm = risk::expand_sampled(c, m, flags_of(flagged, m.cases.size()));
-  mpi::run_distributed(c, sm.matrix, todo_sampled, o.batch, {});
+  if (!o.cov) return mpi::run_distributed(c, sm.matrix, todo_sampled, o.batch, {});
+  // --cov: one replicate at a time, for as long as rank 0 says go on (run_sampled)
+  while (mpi::broadcast(0) != 0) {
+    std::vector<std::size_t> part;
+    mpi::broadcast(part);
+    mpi::run_distributed(c, sm.matrix, part, o.batch, {});
+  }
 }
 
 // The sampled Cases after a complete grid: their rows written once (the same on every run:
 // the grid's outcomes, which decide importance sampling's proposal, are bit-identical), the
 // ones not stored run, and with --cov the run stops after the batch that brings the
-// estimate's CoV down to the target.
+// estimate's CoV down to the target. Under MPI a batch's place in the order is not known
+// on rank 0 (the ranks send theirs as they finish), so --cov runs there one replicate at a
+// time, every rank told to go on or stop between two: the stored Cases are then whole
+// replicates 0 .. k−1 with k the first count of at least 2 whose CoV is at the target, the
+// same for any number of ranks and threads, and the estimate that of a single-process
+// `--cov` run (which stores the rest of its last batch too) whenever --batch is at most a
+// replicate's Cases.
 SampledStats run_sampled(const RunOptions& o, db::Database& store, const scenarios::Campaign& c, const risk::Matrix& m,
                          bool distributed) {
   const std::vector<bool> flags =
@@ -198,6 +210,27 @@ SampledStats run_sampled(const RunOptions& o, db::Database& store, const scenari
     const risk::SampledResult r = estimate();
     return r.replicates_complete >= 2 && r.probability.cov() <= *o.cov;
   };
+  if (distributed && o.cov) {
+    std::size_t ran = 0;
+    for (std::size_t first = 0; first < todo.size() && !out.target_reached;) {
+      // the Cases of todo in the replicate of todo[first] (todo is in matrix order)
+      const std::size_t replicate = todo[first] / sm.cases_per_replicate;
+      std::size_t last = first;
+      while (last < todo.size() && todo[last] / sm.cases_per_replicate == replicate) ++last;
+      std::vector<std::size_t> part(todo.begin() + static_cast<std::ptrdiff_t>(first),
+                                    todo.begin() + static_cast<std::ptrdiff_t>(last));
+      mpi::broadcast(1);
+      mpi::broadcast(part);
+      ran += run_into_store(store, c, sm.matrix, part, o.threads, o.batch).ran;
+      const risk::SampledResult r = estimate();
+      out.target_reached = r.replicates_complete >= 2 && r.probability.cov() <= *o.cov;
+      first = last;
+    }
+    mpi::broadcast(0);
+    out.done = out.total - todo.size() + ran;
+    out.estimate = estimate();
+    return out;
+  }
   const RunStats r = o.cov ? run_into_store(store, c, sm.matrix, todo, o.threads, o.batch, enough)
                            : run_into_store(store, c, sm.matrix, todo, o.threads, o.batch);
   out.done = out.total - todo.size() + r.ran;
@@ -210,7 +243,6 @@ void run_campaign(const RunOptions& o) {
   // everything about the input is checked before the store is opened (on every rank)
   const scenarios::Campaign c = scenarios::load_campaign(o.campaign);
   if (o.cov && !c.sampling) throw UsageError(fmt::format("--cov: {} has no [sampling] table (got a grid campaign)", o.campaign));
-  if (o.cov && mpi::distributed()) throw UsageError("--cov: not under MPI yet (rank 0 cannot stop the other ranks' blocks)");
   const risk::Matrix m = risk::expand_matrix(c);
   const std::string hash = input_hash(c);
   const bool distributed = mpi::distributed();

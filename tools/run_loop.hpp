@@ -27,7 +27,8 @@ struct RunStats {
 /// holds distinct indices. Installs the SIGINT handler.
 /// enough, when given, is asked after each committed batch with the Cases run so far this
 /// time: true stops the run there, as Ctrl-C does (`offrisk run --cov`: the estimate has
-/// reached its target; not under MPI).
+/// reached its target; under MPI, where rank 0 cannot stop the other ranks' blocks, `run`
+/// asks between replicates instead and passes none).
 RunStats run_into_store(db::Database& store, const scenarios::Campaign& c, const risk::Matrix& m,
                         const std::vector<std::size_t>& todo, unsigned threads, std::size_t batch,
                         const std::function<bool(std::size_t ran)>& enough = {});
