@@ -11,6 +11,7 @@
 #include "risk/query.hpp"
 #include "risk/sampled_matrix.hpp"
 #include "risk/sampled_query.hpp"
+#include "risk/scheduler.hpp"
 #include "scenarios/campaign_file.hpp"
 #include "tests/support.hpp"
 
@@ -165,5 +166,20 @@ TEST_SUITE("risk/sampled what-if") {
       CHECK(scaled.tugs[k].time_constant == c.base.model.tugs[k].time_constant * rc.tug_time_constant_scale);
       CHECK(scaled.tugs[k].rate == c.base.model.tugs[k].rate);
     }
+  }
+
+  TEST_CASE("a Case run with a slower tug response than its tug file's ends otherwise, and with the file's exactly as before") {
+    const scenarios::Campaign c = scenarios::load_campaign(source_path("tests/data/small_campaign.toml"));
+    risk::Matrix m = risk::expand_matrix(c);
+    m.cases.resize(1);  // cell 0's reference run: the stern tug holds the speed throughout
+    const risk::CaseResult nominal = risk::run_case(c, m, 0);
+    m.cases[0].tug_time_constant_scale = 1.0;  // as sampled with no spread
+    const risk::CaseResult same = risk::run_case(c, m, 0);
+    CHECK(same.outcome.end_time == nominal.outcome.end_time);
+    CHECK(same.outcome.min_distance == nominal.outcome.min_distance);
+    CHECK(same.outcome.tug_mean_fraction == nominal.outcome.tug_mean_fraction);
+    m.cases[0].tug_time_constant_scale = 4.0;
+    const risk::CaseResult slow = risk::run_case(c, m, 0);
+    CHECK(slow.outcome.tug_mean_fraction != nominal.outcome.tug_mean_fraction);
   }
 }
