@@ -72,9 +72,10 @@ std::vector<std::int64_t> grid_cell_ids(Database& db, std::int64_t campaign_id) 
   return out;
 }
 
-std::vector<risk::NearMissAtom> read_near_miss_atoms(Database& db, int replicates) {
+std::vector<risk::NearMissAtom> read_near_miss_atoms(Database& db, int replicates, const risk::RiskTable* grid) {
   Statement st(db,
-               "SELECT l.weight, count(o.case_key), total(o.status = 'collision') "
+               "SELECT l.weight, count(o.case_key), total(o.status = 'collision'), l.cell_id, l.failure, "
+               "l.position_index "
                "FROM outcome g JOIN leaf_case l ON l.case_key = g.case_key "
                "LEFT JOIN sample_case s ON s.grid_case_key = g.case_key AND s.replicate < ?1 "
                "LEFT JOIN outcome o ON o.case_key = s.case_key "
@@ -88,6 +89,17 @@ std::vector<risk::NearMissAtom> read_near_miss_atoms(Database& db, int replicate
     a.collisions = static_cast<std::int64_t>(st.column_double(2));
     if (!(a.weight >= 0.0 && a.weight <= 1.0))
       throw DamagedStore(fmt::format("not a valid offrisk store: leaf_case.weight: out of range (got {}, expected in [0, 1])", a.weight));
+    if (grid) {  // the indices of its cell, failure and position in grid (-1 where none)
+      const std::int64_t cell_id = st.column_int64(3);
+      const auto cell = std::lower_bound(grid->cells.begin(), grid->cells.end(), cell_id,
+                                         [](const risk::RiskCell& c, std::int64_t id) { return c.cell_id < id; });
+      if (cell != grid->cells.end() && cell->cell_id == cell_id) a.cell = static_cast<std::int32_t>(cell - grid->cells.begin());
+      const auto failure = engine::failure_from_name(st.column_text(4));
+      if (!failure || *failure != engine::FailureType::kNone) a.failure = -2;  // until found
+      for (std::size_t f = 0; failure && *failure != engine::FailureType::kNone && f < grid->failures.size(); ++f)
+        if (grid->failures[f].type == *failure) a.failure = static_cast<std::int32_t>(f);
+      if (!st.column_is_null(5)) a.position = static_cast<std::int32_t>(st.column_int64(5));
+    }
     out.push_back(a);
   }
   return out;

@@ -29,7 +29,10 @@ std::vector<std::int64_t> grid_cell_ids(Database& db, std::int64_t campaign_id);
 /// The grid Cases that ended in a near miss (those of leaf_case, with its weight), each
 /// with the sampled Cases of its atom (sample_case.grid_case_key) of replicates below
 /// `replicates` that have an outcome, and their collisions: risk/near_miss.hpp's input.
-std::vector<risk::NearMissAtom> read_near_miss_atoms(Database& db, int replicates);
+/// With grid (the campaign's grid RiskTable, db/risk_reader.hpp) each atom's cell, failure
+/// and position are filled in as indices into it, for a what-if (risk::weight_under).
+std::vector<risk::NearMissAtom> read_near_miss_atoms(Database& db, int replicates,
+                                                     const risk::RiskTable* grid = nullptr);
 
 /// For importance sampling's proposal (risk/sampled_matrix.hpp): per Case of the grid
 /// matrix, whether its stored outcome is a collision or a near miss (no outcome: false).

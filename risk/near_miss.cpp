@@ -2,6 +2,7 @@
 #include "risk/near_miss.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace offrisk::risk {
 
@@ -32,6 +33,25 @@ NearMissResolution resolve_near_misses(double with_rule, double without_rule, co
   // no atom resolved: nothing sampled, the interval is the point
   r.resolved.upper95 = std::min(1.0, base + (strata.empty() ? 0.0 : e.upper95));
   return r;
+}
+
+double weight_under(const NearMissAtom& a, const RiskTable& t) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (a.cell < 0 || static_cast<std::size_t>(a.cell) >= t.cells.size() || a.failure < -1 ||
+      a.failure >= static_cast<std::int32_t>(t.failures.size()))
+    return nan;
+  const double pe = t.cells[static_cast<std::size_t>(a.cell)].probability;
+  // associated as leaf_case's SQL is (db/schema.cpp), so that the same probabilities give
+  // the same weight to within the summation's rounding
+  if (a.failure < 0) {
+    double sum = 0.0;
+    for (const RiskFailure& f : t.failures) sum += f.probability;
+    return pe * (1.0 - sum);
+  }
+  const RiskFailure& f = t.failures[static_cast<std::size_t>(a.failure)];
+  if (a.position < 0) return pe * f.probability;
+  if (static_cast<std::size_t>(a.position) >= f.position_probability.size()) return nan;
+  return pe * (f.probability * f.position_probability[static_cast<std::size_t>(a.position)]);
 }
 
 }  // namespace offrisk::risk

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "risk/estimator.hpp"
+#include "risk/query.hpp"
 
 namespace offrisk::risk {
 
@@ -31,7 +32,16 @@ struct NearMissAtom {
   double weight = 0.0;          ///< w_a [-]
   std::int64_t samples = 0;     ///< n_a, with an outcome, of whole replicates
   std::int64_t collisions = 0;  ///< c_a
+  /// Its grid Case's cell, failure and position as indices into the grid RiskTable, for
+  /// what-ifs (weight_under): cell -1 not read; failure -1 the reference run, -2 not one of
+  /// the table's; position -1 none.
+  std::int32_t cell = -1, failure = -1, position = -1;
 };
+
+/// w_a under the probabilities of t (a what-if: risk::apply_overrides): p_e p_f p_k|f, or
+/// p_e (1 − Σ p_f) for a reference run, p_k|f = 1 without a position; the weight leaf_case
+/// gives it with t's probabilities. NaN when a's indices are not in t (not read).
+double weight_under(const NearMissAtom& a, const RiskTable& t);
 
 struct NearMissResolution {
   double with_rule = 0.0;     ///< the grid's P, near misses counted (the paper's rule) [-]

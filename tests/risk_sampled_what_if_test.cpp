@@ -8,6 +8,7 @@
 #include <string>
 
 #include "risk/matrix.hpp"
+#include "risk/near_miss.hpp"
 #include "risk/query.hpp"
 #include "risk/sampled_matrix.hpp"
 #include "risk/sampled_query.hpp"
@@ -126,6 +127,24 @@ TEST_SUITE("risk/sampled what-if") {
     risk::RiskTable pf = grid();
     pf.failures[0].probability = 0.1;
     CHECK(risk::reweight_sampled(unread, grid(), pf));
+  }
+
+  TEST_CASE("a grid near miss's weight under a what-if is its Case's weight with the new probabilities") {
+    risk::RiskTable t = grid();
+    risk::NearMissAtom engine_at_300;
+    engine_at_300.cell = 1, engine_at_300.failure = 0, engine_at_300.position = 1;
+    risk::NearMissAtom reference;
+    reference.cell = 0;
+    CHECK(risk::weight_under(engine_at_300, t) == doctest::Approx(0.6 * 0.5 * 0.5).epsilon(1e-15));
+    CHECK(risk::weight_under(reference, t) == doctest::Approx(0.4 * 0.5).epsilon(1e-15));
+    t.failures[0].probability = 0.1;
+    t.failures[0].position_probability = {0.2, 0.8};
+    CHECK(risk::weight_under(engine_at_300, t) == doctest::Approx(0.6 * 0.1 * 0.8).epsilon(1e-15));
+    CHECK(risk::weight_under(reference, t) == doctest::Approx(0.4 * 0.9).epsilon(1e-15));
+    risk::NearMissAtom unread;  // its indices were not read: no weight
+    CHECK(std::isnan(risk::weight_under(unread, t)));
+    unread.cell = 0, unread.failure = -2;  // a failure the table lacks
+    CHECK(std::isnan(risk::weight_under(unread, t)));
   }
 
   TEST_CASE("a sampled tug lag multiplies every tug's time constant of its Case and enters its key, and with no spread nothing changes") {

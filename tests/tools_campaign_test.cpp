@@ -288,6 +288,16 @@ TEST_SUITE("tools/campaign") {
     REQUIRE(p.size() == 3);
     CHECK(p[2] == estimates(mc).front());
     CHECK(p[1] == doctest::Approx(0.5 * (p[0] + p[2])).epsilon(1e-12));
+    // the grid's near misses resolved under a --set: each weight the Case's under the new
+    // probabilities (the same probabilities: the same numbers, to the rounding of SQL's sum)
+    const auto resolved = [&](const std::string& json) {
+      const std::size_t at = json.find("\"near_miss_resolution\": ");
+      return at == std::string::npos ? std::vector<double>() : estimates(json.substr(at));
+    };
+    const Run unchanged = run_offrisk({"query", store.path, "--set", "failure.human=1e-4", "--json"});
+    REQUIRE(unchanged.status == 0);
+    REQUIRE(resolved(unchanged.out).size() == 1);
+    CHECK(resolved(unchanged.out)[0] == doctest::Approx(resolved(base.out).at(0)).epsilon(1e-12));
     // a sector moved: the estimate is given, re-weighted
     const Run wind = run_offrisk({"query", store.path, "--set", "climate.wind[0]=0.9", "--renormalise", "--json"});
     REQUIRE(wind.status == 0);

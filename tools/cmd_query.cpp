@@ -10,6 +10,7 @@
 // applied, and the numbers printed as text or one JSON object. Bad input (a missing file,
 // a file that is not a store, a bad --set or --sweep) exits with status 2.
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -118,9 +119,9 @@ std::optional<risk::SampledTable> sampled_under(StoreQuery& s, const QueryComman
 
 // A sampled campaign (docs/store.md §10): its Monte Carlo estimate added to the grid's
 // answer `out` (the grid's table `before` the overrides, s.table after them), and the
-// grid's near misses three ways. Any --set re-weights the estimate exactly (sampled_under).
-// The near misses' weights are the store's (leaf_case), so their resolution is left out
-// under any --set.
+// grid's near misses three ways. Any --set re-weights the estimate exactly (sampled_under),
+// and each near miss's weight w_a is then its Case's weight under the new probabilities
+// (risk::weight_under; without --set the store's leaf_case weight, bit for bit).
 std::string with_monte_carlo(StoreQuery& s, const QueryCommandOptions& o, const risk::QueryOptions& q,
                              const std::vector<risk::Override>& overrides, const risk::RiskTable& before,
                              const risk::RiskResult& r, std::string out) {
@@ -130,13 +131,18 @@ std::string with_monte_carlo(StoreQuery& s, const QueryCommandOptions& o, const 
     return o.json ? out : out + "Monte Carlo inside the cells: not re-weighted (a probability of 0 was set above 0)\n";
   const risk::SampledResult mc = risk::evaluate_sampled(*sampled, q.near_miss_counts);
   out = o.json ? reports::with_member(out, "monte_carlo", reports::sampled_json(mc)) : out + reports::sampled_text(mc);
-  if (!overrides.empty()) return out;
+  std::vector<risk::NearMissAtom> atoms =
+      db::read_near_miss_atoms(*s.store, mc.replicates_complete, overrides.empty() ? nullptr : &before);
+  for (risk::NearMissAtom& a : atoms) {
+    if (overrides.empty()) break;
+    a.weight = risk::weight_under(a, s.table);
+    if (std::isnan(a.weight)) return out;  // a grid Case the table does not hold: no resolution
+  }
   const double with_rule = q.near_miss_counts ? r.probability_per_approach
                                               : risk::evaluate(s.table, {true}).probability_per_approach;
   const double without_rule = q.near_miss_counts ? risk::evaluate(s.table, {false}).probability_per_approach
                                                  : r.probability_per_approach;
-  const risk::NearMissResolution nm =
-      risk::resolve_near_misses(with_rule, without_rule, db::read_near_miss_atoms(*s.store, mc.replicates_complete));
+  const risk::NearMissResolution nm = risk::resolve_near_misses(with_rule, without_rule, atoms);
   return o.json ? reports::with_member(out, "near_miss_resolution", reports::near_miss_json(nm))
                 : out + reports::near_miss_text(nm);
 }
