@@ -10,8 +10,8 @@
 // applied, and the numbers printed as text or one JSON object. Bad input (a missing file,
 // a file that is not a store, a bad --set or --sweep) exits with status 2.
 #include <algorithm>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <cstdio>
 #include <optional>
@@ -133,10 +133,11 @@ std::string with_monte_carlo(StoreQuery& s, const QueryCommandOptions& o, const 
   out = o.json ? reports::with_member(out, "monte_carlo", reports::sampled_json(mc)) : out + reports::sampled_text(mc);
   std::vector<risk::NearMissAtom> atoms =
       db::read_near_miss_atoms(*s.store, mc.replicates_complete, overrides.empty() ? nullptr : &before);
-  for (risk::NearMissAtom& a : atoms) {
-    if (overrides.empty()) break;
-    a.weight = risk::weight_under(a, s.table);
-    if (std::isnan(a.weight)) return out;  // a grid Case the table does not hold: no resolution
+  if (!overrides.empty()) {
+    for (risk::NearMissAtom& a : atoms) {
+      a.weight = risk::weight_under(a, s.table);
+      if (std::isnan(a.weight)) return out;  // a grid Case the table does not hold: no resolution
+    }
   }
   const double with_rule = q.near_miss_counts ? r.probability_per_approach
                                               : risk::evaluate(s.table, {true}).probability_per_approach;
