@@ -31,7 +31,8 @@ std::string summary_section(const ReportData& d) {
     return std::count_if(d.runs.begin(), d.runs.end(), [&](const ReportRun& x) { return x.status == s; });
   };
   std::vector<std::vector<std::string>> rows = {
-      {"Collision probability P", "#" + num(r.probability_per_approach), "per " + d.operation},
+      {d.monte_carlo ? "Collision probability P, grid" : "Collision probability P", "#" + num(r.probability_per_approach),
+       "per " + d.operation + (d.monte_carlo ? ": the grid's one point per cell" : "")},
       {"Annual frequency", "#" + num(r.frequency_per_year), "per year (P × " + num(d.approaches_per_year) +
                                                                   " " + plural(d.operation) + " per year)"},
       {"Unassessed probability", "#" + num(r.unassessed_probability),
@@ -44,6 +45,14 @@ std::string summary_section(const ReportData& d) {
                                                    count(engine::RunStatus::kNearMiss)),
        "runs of the cells that enter P (leaf cells)"},
   };
+  if (d.monte_carlo) {  // a sampled campaign's headline number: its estimate with its interval (§10)
+    const risk::Estimate& e = d.monte_carlo->probability;
+    rows.insert(rows.begin() + 1,
+                {"Collision probability P, Monte Carlo inside the cells", "#" + num(e.mean),
+                 "per " + d.operation + ", 95 % interval " + num(e.lower95) + " – " + num(e.upper95) + " (" +
+                     risk::method_name(d.monte_carlo->method) + " sampling, " + fmt::format("{}", e.samples) +
+                     " runs; <a href=\"#monte-carlo\">below</a>)"});
+  }
   std::string out = "<h2 id=\"summary\">Summary</h2>\n";
   out += table({"Quantity", "Value", "Unit, meaning"}, rows);
   out += table({"Campaign", "Vessel", "Facility", "Store", "Created (UTC)", "Engine version", "Seed", "Input hash"},

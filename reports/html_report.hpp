@@ -5,7 +5,8 @@
 // Plain data in, one HTML string out: ReportData is filled by the caller (tools/cmd_report
 // reads it from a store), render_html_report() formats it. No SQL, no files.
 //
-// The page. Sections in order: summary (P per approach and per year, unassessed mass,
+// The page. Sections in order: summary (P per approach and per year, a sampled campaign's
+// Monte Carlo P with its interval beside the grid's, unassessed mass,
 // reference term, counts), collision-velocity histogram (normal component and total speed,
 // the source paper's Figure 13), plan view (facility outline and domain in the earth
 // frame, tracks of the colliding and near-miss runs), time traces of the selected run

@@ -175,6 +175,10 @@ TEST_SUITE("reports/html_report") {
     CHECK(html.find("<th>95 % interval [-]</th>") != std::string::npos);
     CHECK(html.find("2.1e-07 – 5e-07") != std::string::npos);
     CHECK(html.find("P, near misses resolved") != std::string::npos);
+    // the summary gives the estimate with its interval beside the grid's P
+    CHECK(html.find("<td>Collision probability P, Monte Carlo inside the cells</td><td class=\"num\">3.4e-07</td><td>per "
+                    "approach, 95 % interval 2.1e-07 – 5e-07 (sobol sampling, 100 runs;") != std::string::npos);
+    CHECK(html.find("<td>Collision probability P, grid</td>") != std::string::npos);
   }
 
   TEST_CASE("a sampled campaign's page draws each histogram bin's estimate with its 95 % interval as an error bar") {
