@@ -1,8 +1,10 @@
 // The sampled Cases in the store; see sampling_store.hpp.
 #include "db/sampling_store.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <unordered_map>
 #include <unordered_set>
 
 #include <fmt/format.h>
@@ -30,8 +32,8 @@ void insert_sampled_cases(Database& db, std::int64_t campaign_id, const risk::Sa
   Statement st(db,
                "INSERT INTO sample_case (case_key, method, replicate, stratum, sample_index, stratum_weight, "
                "likelihood_ratio, wind_from_deg, wind_speed_mps, waves_from_deg, hs_m, current_towards_deg, "
-               "current_speed_mps, human_delay_s, detection_delay_s, grid_case_key) "
-               "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16)");
+               "current_speed_mps, human_delay_s, detection_delay_s, grid_case_key, tug_time_constant_scale) "
+               "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17)");
   for (std::size_t i = 0; i < m.info.size(); ++i) {
     const risk::SampleInfo& s = m.info[i];
     st.bind(1, cases[i].case_key)
@@ -49,7 +51,8 @@ void insert_sampled_cases(Database& db, std::int64_t campaign_id, const risk::Sa
         .bind(13, s.current_speed_mps)
         .bind(14, s.human_delay_s)
         .bind(15, s.detection_delay_s)
-        .bind(16, risk::key_text(s.grid_key));
+        .bind(16, risk::key_text(s.grid_key))
+        .bind(17, s.tug_time_constant_scale);
     st.run();
   }
   tx.commit();
@@ -69,9 +72,10 @@ std::vector<std::int64_t> grid_cell_ids(Database& db, std::int64_t campaign_id) 
   return out;
 }
 
-std::vector<risk::NearMissAtom> read_near_miss_atoms(Database& db, int replicates) {
+std::vector<risk::NearMissAtom> read_near_miss_atoms(Database& db, int replicates, const risk::RiskTable* grid) {
   Statement st(db,
-               "SELECT l.weight, count(o.case_key), total(o.status = 'collision') "
+               "SELECT l.weight, count(o.case_key), total(o.status = 'collision'), l.cell_id, l.failure, "
+               "l.position_index "
                "FROM outcome g JOIN leaf_case l ON l.case_key = g.case_key "
                "LEFT JOIN sample_case s ON s.grid_case_key = g.case_key AND s.replicate < ?1 "
                "LEFT JOIN outcome o ON o.case_key = s.case_key "
@@ -85,6 +89,17 @@ std::vector<risk::NearMissAtom> read_near_miss_atoms(Database& db, int replicate
     a.collisions = static_cast<std::int64_t>(st.column_double(2));
     if (!(a.weight >= 0.0 && a.weight <= 1.0))
       throw DamagedStore(fmt::format("not a valid offrisk store: leaf_case.weight: out of range (got {}, expected in [0, 1])", a.weight));
+    if (grid) {  // the indices of its cell, failure and position in grid (-1 where none)
+      const std::int64_t cell_id = st.column_int64(3);
+      const auto cell = std::lower_bound(grid->cells.begin(), grid->cells.end(), cell_id,
+                                         [](const risk::RiskCell& c, std::int64_t id) { return c.cell_id < id; });
+      if (cell != grid->cells.end() && cell->cell_id == cell_id) a.cell = static_cast<std::int32_t>(cell - grid->cells.begin());
+      const auto failure = engine::failure_from_name(st.column_text(4));
+      if (!failure || *failure != engine::FailureType::kNone) a.failure = -2;  // until found
+      for (std::size_t f = 0; failure && *failure != engine::FailureType::kNone && f < grid->failures.size(); ++f)
+        if (grid->failures[f].type == *failure) a.failure = static_cast<std::int32_t>(f);
+      if (!st.column_is_null(5)) a.position = static_cast<std::int32_t>(st.column_int64(5));
+    }
     out.push_back(a);
   }
   return out;
@@ -184,6 +199,44 @@ risk::SampledTable read_sampled_table(Database& db, std::int64_t campaign_id) {
     }
   }
   return t;
+}
+
+void read_sampled_atoms(Database& db, const risk::RiskTable& grid, risk::SampledTable& t) {
+  // the few grid Cases first (one per atom sampled), then one scan of sample_case in the
+  // order read_sampled_table read it
+  struct Atom {
+    std::int32_t cell = -1, position = -1;
+  };
+  std::unordered_map<std::string, Atom> atoms;
+  {
+    Statement st(db,
+                 "SELECT g.case_key, g.cell_id, g.position_index FROM run_case g "
+                 "WHERE g.case_key IN (SELECT DISTINCT grid_case_key FROM sample_case)");
+    while (st.step()) {
+      const std::int64_t cell_id = st.column_int64(1);
+      const auto it = std::lower_bound(grid.cells.begin(), grid.cells.end(), cell_id,
+                                       [](const risk::RiskCell& c, std::int64_t id) { return c.cell_id < id; });
+      if (it == grid.cells.end() || it->cell_id != cell_id)
+        throw DamagedStore(fmt::format("not a valid offrisk store: run_case.cell_id: not a cell of its campaign (got {})", cell_id));
+      Atom a;
+      a.cell = static_cast<std::int32_t>(it - grid.cells.begin());
+      if (!st.column_is_null(2)) a.position = static_cast<std::int32_t>(st.column_int64(2));
+      atoms.emplace(st.column_text(0), a);
+    }
+  }
+  Statement st(db, "SELECT grid_case_key FROM sample_case NOT INDEXED ORDER BY rowid");
+  std::size_t i = 0;
+  while (st.step()) {
+    if (i >= t.cases.size()) throw DamagedStore("not a valid offrisk store: sample_case: changed while it was read");
+    const auto it = atoms.find(st.column_text(0));
+    if (it == atoms.end())
+      throw DamagedStore(fmt::format("not a valid offrisk store: sample_case.grid_case_key: not a Case of the store (got '{}')",
+                                     st.column_text(0)));
+    t.cases[i].cell = it->second.cell;
+    t.cases[i].position = t.cases[i].failure >= 0 ? it->second.position : -1;
+    ++i;
+  }
+  if (i != t.cases.size()) throw DamagedStore("not a valid offrisk store: sample_case: changed while it was read");
 }
 
 }  // namespace offrisk::db

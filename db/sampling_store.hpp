@@ -29,7 +29,10 @@ std::vector<std::int64_t> grid_cell_ids(Database& db, std::int64_t campaign_id);
 /// The grid Cases that ended in a near miss (those of leaf_case, with its weight), each
 /// with the sampled Cases of its atom (sample_case.grid_case_key) of replicates below
 /// `replicates` that have an outcome, and their collisions: risk/near_miss.hpp's input.
-std::vector<risk::NearMissAtom> read_near_miss_atoms(Database& db, int replicates);
+/// With grid (the campaign's grid RiskTable, db/risk_reader.hpp) each atom's cell, failure
+/// and position are filled in as indices into it, for a what-if (risk::weight_under).
+std::vector<risk::NearMissAtom> read_near_miss_atoms(Database& db, int replicates,
+                                                     const risk::RiskTable* grid = nullptr);
 
 /// For importance sampling's proposal (risk/sampled_matrix.hpp): per Case of the grid
 /// matrix, whether its stored outcome is a collision or a near miss (no outcome: false).
@@ -42,5 +45,13 @@ std::vector<bool> grid_flags(Database& db, const risk::Matrix& grid);
 /// the estimate cannot use (methods mixed, a weight outside [0, 1], a ratio not finite or
 /// negative) and on an unknown failure or status.
 risk::SampledTable read_sampled_table(Database& db, std::int64_t campaign_id);
+
+/// Fills every Case's atom (risk::SampledRiskCase::cell and position) of t, as read by
+/// read_sampled_table from the same store, from its grid Case (sample_case.grid_case_key):
+/// the cell as an index into grid.cells (the campaign's grid RiskTable, db/risk_reader.hpp),
+/// the position as its position_index (NULL: -1). Only a what-if on cells or positions
+/// needs it (risk::reweight_sampled), so the query's reader leaves it out. Throws
+/// DamagedStore when a grid Case is missing or its cell is not one of grid's.
+void read_sampled_atoms(Database& db, const risk::RiskTable& grid, risk::SampledTable& t);
 
 }  // namespace offrisk::db

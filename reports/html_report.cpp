@@ -31,7 +31,8 @@ std::string summary_section(const ReportData& d) {
     return std::count_if(d.runs.begin(), d.runs.end(), [&](const ReportRun& x) { return x.status == s; });
   };
   std::vector<std::vector<std::string>> rows = {
-      {"Collision probability P", "#" + num(r.probability_per_approach), "per " + d.operation},
+      {d.monte_carlo ? "Collision probability P, grid" : "Collision probability P", "#" + num(r.probability_per_approach),
+       "per " + d.operation + (d.monte_carlo ? ": the grid's one point per cell" : "")},
       {"Annual frequency", "#" + num(r.frequency_per_year), "per year (P × " + num(d.approaches_per_year) +
                                                                   " " + plural(d.operation) + " per year)"},
       {"Unassessed probability", "#" + num(r.unassessed_probability),
@@ -44,6 +45,14 @@ std::string summary_section(const ReportData& d) {
                                                    count(engine::RunStatus::kNearMiss)),
        "runs of the cells that enter P (leaf cells)"},
   };
+  if (d.monte_carlo) {  // a sampled campaign's headline number: its estimate with its interval (§10)
+    const risk::Estimate& e = d.monte_carlo->probability;
+    rows.insert(rows.begin() + 1,
+                {"Collision probability P, Monte Carlo inside the cells", "#" + num(e.mean),
+                 "per " + d.operation + ", 95 % interval " + num(e.lower95) + " – " + num(e.upper95) + " (" +
+                     risk::method_name(d.monte_carlo->method) + " sampling, " + fmt::format("{}", e.samples) +
+                     " runs; <a href=\"#monte-carlo\">below</a>)"});
+  }
   std::string out = "<h2 id=\"summary\">Summary</h2>\n";
   out += table({"Quantity", "Value", "Unit, meaning"}, rows);
   out += table({"Campaign", "Vessel", "Facility", "Store", "Created (UTC)", "Engine version", "Seed", "Input hash"},
@@ -137,6 +146,13 @@ std::string rounds_section(const ReportData& d) {
   return out + table({"Round", "Cases added", "P per " + d.operation + " [-]", "Stop rule"}, rows);
 }
 
+// whether the estimate's normal-speed histogram has a bin to draw (an empty chart would
+// have no y extent, which Vega warns about)
+bool has_sampled_bins(const risk::SampledResult& m) {
+  return std::any_of(m.normal_speed_histogram.begin(), m.normal_speed_histogram.end(),
+                     [](const risk::SampledBin& b) { return b.estimate.mean > 0.0; });
+}
+
 // the Monte Carlo estimate (docs/store.md §10): every number with its interval
 std::string monte_carlo_section(const ReportData& d) {
   if (!d.monte_carlo) return "";
@@ -156,6 +172,13 @@ std::string monte_carlo_section(const ReportData& d) {
   std::vector<std::vector<std::string>> failures;
   for (const risk::SampledContribution& c : m.by_failure) failures.push_back(row(c.label, c.estimate));
   out += table(head, failures);
+  if (has_sampled_bins(m)) {
+    out += "<p class=\"note\">Normal-speed histogram of the estimate: each bin with a seen event, its 95 % interval "
+           "as an error bar (a bin with none has only the upper bound of the rule of three, not drawn).</p>\n";
+    out += chart_div(kMonteCarloHistogramId);
+  } else {
+    out += "<p class=\"note\">No counted event among the sampled runs: no histogram bin to draw.</p>\n";
+  }
   std::vector<std::vector<std::string>> bins;
   for (const risk::SampledBin& b : m.normal_speed_histogram)
     if (b.estimate.mean > 0.0) bins.push_back(row(fmt::format("v_n in [{:.1f}, {:.1f}) m/s", b.lower_mps, b.upper_mps), b.estimate));
@@ -231,6 +254,7 @@ std::string render_html_report(const ReportData& d, const ChartLibraries& lib) {
   const std::optional<ChartSpec> exceedance = exceedance_chart(d.result);
   if (exceedance) charts.push_back(*exceedance);
   charts.push_back(rounds_chart(d.rounds, d.result));
+  if (d.monte_carlo && has_sampled_bins(*d.monte_carlo)) charts.push_back(monte_carlo_histogram_chart(*d.monte_carlo));
   // the charts' axis and tooltip titles say "per approach"; a departure's are per departure
   // (the specs carry no user text that could contain the phrase: numbers, fixed names)
   if (d.operation != "approach") {

@@ -5,14 +5,16 @@
 // Plain data in, one HTML string out: ReportData is filled by the caller (tools/cmd_report
 // reads it from a store), render_html_report() formats it. No SQL, no files.
 //
-// The page. Sections in order: summary (P per approach and per year, unassessed mass,
+// The page. Sections in order: summary (P per approach and per year, a sampled campaign's
+// Monte Carlo P with its interval beside the grid's, unassessed mass,
 // reference term, counts), collision-velocity histogram (normal component and total speed,
 // the source paper's Figure 13), plan view (facility outline and domain in the earth
 // frame, tracks of the colliding and near-miss runs), time traces of the selected run
 // (shaft speed and telegraph, rudder angle and order, tug forces and directions, hawser
 // tension, distance to the facility: the source paper's Figures 12 and 15), contributions,
 // sensitivity tornado (elasticities), impact-energy exceedance, P by refinement round, the
-// Monte Carlo estimate of a sampled campaign (tables), the table of colliding and
+// Monte Carlo estimate of a sampled campaign (tables, and its normal-speed histogram with
+// the 95 % interval of each bin as an error bar), the table of colliding and
 // near-miss runs, the input files. Every chart is a <div
 // class="chart" id="chart-..."> (kChartIds) that vega-embed fills with an <svg>.
 //
@@ -106,6 +108,10 @@ inline constexpr std::array<const char*, 14> kChartIds{
     "chart-trace-telegraph", "chart-trace-rudder",    "chart-trace-tug-force", "chart-trace-tug-direction",
     "chart-trace-hawser",    "chart-trace-distance",  "chart-contributions", "chart-tornado",
     "chart-exceedance",      "chart-rounds"};
+
+/// The container of the Monte Carlo histogram with its error bars (a sampled campaign's page
+/// only, in its section "Monte Carlo inside the cells").
+inline constexpr const char* kMonteCarloHistogramId = "chart-monte-carlo-histogram";
 
 /// The run whose traces the report shows by default: the collision with the greatest
 /// impact energy, or, without collisions, the near miss with the greatest energy at its
