@@ -165,12 +165,30 @@ ClosestPoints closest_points(const Polygon& a, const Polygon& b) noexcept {
     const double d = (pa - pb).norm();
     if (d < best.distance) best = {d, pa, pb};
   };
+  // A pair of segments whose bounding boxes lie further apart than the best distance so far
+  // can neither touch nor come closer (every distance between them is at least the boxes'
+  // gap; touching boxes have a gap of exactly 0), so it is skipped: the pairs left are taken
+  // in the same order, so the result is bit for bit the one of all pairs — at a fraction of
+  // the work when the polygons are far apart. The margin (1 nm, and 1e-9 relative) is far
+  // above the rounding of a computed distance, which could otherwise fall a few ulps below
+  // the computed gap.
+  const auto beaten = [&best](double g) { return g > best.distance + 1e-9 * (1.0 + best.distance); };
+  Point b_lo = b.vertices[0], b_hi = b.vertices[0];
+  for (const Point& q : b.vertices) b_lo = b_lo.cwiseMin(q), b_hi = b_hi.cwiseMax(q);
+  const auto gap = [](const Point& lo0, const Point& hi0, const Point& lo1, const Point& hi1) {
+    const double gx = std::max({0.0, lo0.x() - hi1.x(), lo1.x() - hi0.x()});
+    const double gy = std::max({0.0, lo0.y() - hi1.y(), lo1.y() - hi0.y()});
+    return std::hypot(gx, gy);
+  };
   for (std::size_t i = 0; i < na; ++i) {
     const Point& a0 = a.vertices[i];
     const Point& a1 = a.vertices[next(i, na)];
+    const Point a_lo = a0.cwiseMin(a1), a_hi = a0.cwiseMax(a1);
+    if (beaten(gap(a_lo, a_hi, b_lo, b_hi))) continue;  // no segment of b can do better
     for (std::size_t j = 0; j < nb; ++j) {
       const Point& b0 = b.vertices[j];
       const Point& b1 = b.vertices[next(j, nb)];
+      if (beaten(gap(a_lo, a_hi, b0.cwiseMin(b1), b0.cwiseMax(b1)))) continue;
       if (const auto x = segment_intersection(a0, a1, b0, b1)) return {0.0, *x, *x};
       // disjoint segments: the least distance has an end point of one of them
       consider(a0, closest_on_segment(b0, b1, a0).point);
