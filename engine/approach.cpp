@@ -14,6 +14,14 @@
 
 namespace offrisk::engine {
 
+const char* integrator_name(Integrator i) noexcept {
+  switch (i) {
+    case Integrator::kRk4: return "rk4";
+    case Integrator::kAdaptive: return "adaptive";
+  }
+  return "unknown";
+}
+
 const char* status_name(RunStatus s) noexcept {
   switch (s) {
     case RunStatus::kConnected: return "connected";
@@ -35,6 +43,14 @@ using detail::Run;
 // the reported minimum distance may be this much above the true one, near the facility [m]
 constexpr double kMinDistanceTolerance = 0.5;
 
+// the adaptive integrator's step (approach.hpp, Integrator::kAdaptive); assumptions
+constexpr double kFarDistance = 1000.0;    // the decision interval grows beyond this distance to go [m] ...
+constexpr double kMaxDecisionFactor = 4.0; // ... to at most this many control intervals [-]
+constexpr double kGapFraction = 0.25;      // a step moves no point more than this part of the gap to the domain [-]
+constexpr double kEventFraction = 0.5;     // ... nor the bow more than this part of the way to a distance event [-]
+constexpr double kSpeedFloor = 0.05;       // the speed bound never taken below this [m/s]
+constexpr int kMaxMultiple = 64;           // a step is at most this many dt [-]
+
 
 Impact impact_of(const ApproachModel& m, const State& x, double time, const Contact& c) {
   Impact i;
@@ -45,6 +61,55 @@ Impact impact_of(const ApproachModel& m, const State& x, double time, const Cont
   i.normal_speed = v.normal_speed;
   i.energy = impact_energy(m.vessel.scale.mass, v.normal_speed, added_mass_factor(x[kPsi], c.normal_n));
   return i;
+}
+
+// The length of the next step in reference steps dt: 1 for the reference integrator, and
+// for the adaptive one as approach.hpp states (Integrator::kAdaptive). Every event a step's
+// start decides is met on the reference's time grid (multiples of dt): a step never
+// reaches past an event time, and near a distance event it shrinks to dt.
+int step_multiple(const ApproachModel& m, const FailureSpec& fail, const Look& k, const Run& run, const Outcome& out,
+                  bool tracing) {
+  const ApproachScenario& sc = m.scenario;
+  if (sc.integrator == Integrator::kRk4) return 1;
+  if (run.phase != Phase::kApproach || run.t_fail || out.abort_time) return 1;
+  if (run.phase == Phase::kApproach && k.d <= sc.connect_tolerance) return 1;  // the connection zone
+  // how fast any point of the tanker (and of a swinging facility) can move in the step
+  const State& x = run.s.x;
+  double w = std::hypot(x[kU], x[kV]) + std::abs(x[kR]) * run.body_radius;
+  if (m.facility.type == FacilityType::kTurretMoored) {
+    const double error = std::abs(wrap_pi(run.fs.heading - run.target_heading));
+    if (error > 0.0 && !(m.facility.weathervane_time > 0.0)) return 1;
+    if (error > 0.0) w += error / m.facility.weathervane_time * facility_radius(m.facility);
+  }
+  w = std::max(w, kSpeedFloor);
+  // the mooring master's decision interval, growing with the distance to go
+  double h = m.autopilot.control_interval * std::clamp(k.d / kFarDistance, 1.0, kMaxDecisionFactor);
+  // the domain
+  h = std::min(h, kGapFraction * (run.last_distance - run.moved - run.domain_reach) / w);
+  // distances to go and off the track that a step's start decides on
+  const auto before = [&](double event_d) {
+    if (k.d > event_d) h = std::min(h, kEventFraction * (k.d - event_d) / w);
+  };
+  if (fail.type != FailureType::kNone && fail.at_distance) before(*fail.at_distance);
+  if (!run.tugs_made_fast) before(sc.tug_fast_distance);
+  if (run.phase == Phase::kApproach) {
+    before(sc.connect_tolerance);
+    if (sc.abort_cross_track > 0.0)
+      h = std::min(h, kEventFraction *
+                          (sc.abort_cross_track + std::max(k.d, 0.0) * std::tan(sc.abort_corridor) - std::abs(k.across)) / w);
+  }
+  // times a step's start decides on
+  const double t = run.s.time;
+  const auto until = [&](double event_t) {
+    if (event_t > t) h = std::min(h, event_t - t);
+  };
+  if (fail.type != FailureType::kNone && fail.at_time) until(*fail.at_time);
+  if (run.phase == Phase::kApproach && sc.abort_after > 0.0) until(sc.abort_after);
+  if (run.phase == Phase::kHold) until(run.hold_start + sc.hold_duration);
+  until(sc.max_duration);
+  if (tracing) until(run.next_trace);
+  if (!(h > 0.0)) return 1;
+  return std::clamp(static_cast<int>(std::floor(h / sc.dt + 1e-9)), 1, kMaxMultiple);
 }
 
 // the start of the run: the facility, its outline and domain in n (re-placed when a
@@ -111,14 +176,16 @@ void start_run(const ApproachModel& m, const ApproachCase& c, Run& run, Outcome&
 
 // tugs and hawser act on the ship through tau_ext
 struct ExternalForces {
-  Eigen::Vector3d tau_b;  ///< [N, N, N m], b
-  double hawser_tension;  ///< [N]
+  Eigen::Vector3d tau_b;        ///< over the step: the tugs at its end, the hawser at its start [N, N, N m], b
+  Eigen::Vector3d tau_start_b;  ///< the same with the tugs at the step's start (the adaptive step goes linearly between)
+  double hawser_tension;        ///< [N]
 };
 
-ExternalForces tugs_and_hawser(const ApproachModel& m, const Environment& env, Run& run, Outcome& out) {
-  const ApproachScenario& sc = m.scenario;
+ExternalForces tugs_and_hawser(const ApproachModel& m, const Environment& env, double h, int multiple, Run& run,
+                               Outcome& out) {
   const State& x = run.s.x;
-  Eigen::Vector3d tau = Eigen::Vector3d::Zero();
+  Eigen::Vector3d tau = Eigen::Vector3d::Zero(), tau_start = Eigen::Vector3d::Zero();
+  const bool adaptive = m.scenario.integrator != Integrator::kRk4;
   const double stw = std::hypot(x[kU] - (std::cos(x[kPsi]) * env.current_n.x() + std::sin(x[kPsi]) * env.current_n.y()),
                                 x[kV] - (-std::sin(x[kPsi]) * env.current_n.x() + std::cos(x[kPsi]) * env.current_n.y()));
   for (int i = 0; i < run.n_tugs; ++i) {
@@ -127,24 +194,27 @@ ExternalForces tugs_and_hawser(const ApproachModel& m, const Environment& env, R
     // a tug on a towline stays where it is while the tanker yaws: the mooring master's
     // bearing is relative to the track, and the pull turns in b as the heading moves
     if (on_towline(m.tugs[k].attachment)) order.direction = wrap_pi(order.direction - (x[kPsi] - run.tr.heading));
-    run.tugs[k] = advance_tug(m.tugs[k], run.tugs[k], order, stw, env.hs, sc.dt);
+    if (adaptive) tau_start += tug_force_b(m.tugs[k], run.tugs[k]);
+    run.tugs[k] = advance_tug(m.tugs[k], run.tugs[k], order, stw, env.hs, h);
     tau += tug_force_b(m.tugs[k], run.tugs[k]);
     const double frac = run.tugs[k].force / m.tugs[k].bollard_pull;
-    run.tug_fraction_sum[k] += frac;
+    run.tug_fraction_sum[k] += frac * multiple;  // a mean over time: a step of k dt counts k times
     out.tug_max_fraction[k] = std::max(out.tug_max_fraction[k], frac);
   }
-  ++run.tug_samples;
+  run.tug_samples += multiple;
   double tension = 0.0;
   if (m.hawser && run.hawser.connected && !run.hawser.broken) {
     const Eigen::Vector2d point = run.placed.hawser_point_n;
-    const HawserStep h = update_hawser(*m.hawser, run.hawser, chock_distance(x, m.bow_chock_b, point));
-    tension = h.tension;
-    out.hawser_broken = out.hawser_broken || h.broke_now;
+    const HawserStep line = update_hawser(*m.hawser, run.hawser, chock_distance(x, m.bow_chock_b, point));
+    tension = line.tension;
+    out.hawser_broken = out.hawser_broken || line.broke_now;
     out.peak_hawser_tension = run.hawser.peak_tension;
-    // held over the step: the line's period with the tanker (minutes) is far above dt
-    tau += hawser_force_b(*m.hawser, run.hawser, x, m.bow_chock_b, point);
+    // held over the step: the line's period with the tanker (minutes) is far above a step
+    const Eigen::Vector3d line_b = hawser_force_b(*m.hawser, run.hawser, x, m.bow_chock_b, point);
+    tau += line_b;
+    tau_start += line_b;
   }
-  return {tau, tension};
+  return {tau, adaptive ? tau_start : tau, tension};
 }
 
 // one trace sample every trace_interval (the trace was reserved by the caller or grows)
@@ -176,16 +246,26 @@ void sample_trace(const ApproachModel& m, const Look& k, const Environment& env,
   run.next_trace += m.scenario.trace_interval;
 }
 
-// one step of the ship under the orders carried out (a failed engine or steering gear
-// overrides them). Returns false when the state became non-finite.
-bool step_ship(const ApproachModel& m, const Environment& env, const Eigen::Vector3d& tau, int telegraph, Run& run,
-               Outcome& out) {
+// one step of h [s] of the ship under the orders carried out (a failed engine or steering
+// gear overrides them), by the scenario's integrator (substep: the adaptive one's next
+// substep to try, vessel.hpp step_adaptive). Returns false when the state became non-finite.
+bool step_ship(const ApproachModel& m, const Environment& env, const ExternalForces& ext, int telegraph, double h,
+               double& substep, Run& run, Outcome& out) {
   const ApproachScenario& sc = m.scenario;
   const Vessel& v = m.vessel;
   const bool engine_out = !sc.engine_available || (run.t_fail && run.engine_fails);
   const Orders orders{run.t_fail && run.rudder_fails ? run.stuck_rudder : run.ap.rudder,
                       engine_out ? 0.0 : v.engine.telegraph_rps[static_cast<std::size_t>(telegraph)]};
-  if (!step(v, run.s, orders, env, tau, sc.dt)) return false;
+  if (sc.integrator == Integrator::kRk4) {
+    out.evaluations += 4;
+    if (!step(v, run.s, orders, env, ext.tau_b, sc.dt)) return false;
+  } else {
+    AdaptiveCount count;
+    const bool finite = step_adaptive(v, run.s, orders, env, ext.tau_start_b, ext.tau_b, h, AdaptiveTolerance{},
+                                      substep, count);
+    out.evaluations += count.evaluations;
+    if (!finite) return false;
+  }
   const Pose to = pose_of(run.s.x);
   out.max_engine_fraction = std::max(out.max_engine_fraction, std::abs(orders.rps) / run.full_ahead);
   out.max_rudder = std::max(out.max_rudder, std::abs(run.s.rudder));
@@ -194,8 +274,8 @@ bool step_ship(const ApproachModel& m, const Environment& env, const Eigen::Vect
 }
 
 // the facility swings (turret) and is re-placed, with the track
-void swing_facility(const ApproachModel& m, Run& run) {
-  const FacilityState fs_next = advance_facility(m.facility, run.fs, run.target_heading, m.scenario.dt);
+void swing_facility(const ApproachModel& m, double h, Run& run) {
+  const FacilityState fs_next = advance_facility(m.facility, run.fs, run.target_heading, h);
   if (fs_next.heading != run.fs.heading) {
     run.moved += std::abs(wrap_pi(fs_next.heading - run.fs.heading)) * facility_radius(m.facility);
     run.fs = fs_next;
@@ -204,10 +284,9 @@ void swing_facility(const ApproachModel& m, Run& run) {
   }
 }
 
-// continuous detection against domain and outline over the step from x_prev (pose from)
-// to run.s.x. Returns true on a collision, which ends the run.
-bool detect_contact(const ApproachModel& m, const Pose& from, const State& x_prev, Run& run, Outcome& out) {
-  const ApproachScenario& sc = m.scenario;
+// continuous detection against domain and outline over the step of h [s] from x_prev
+// (pose from) to run.s.x. Returns true on a collision, which ends the run.
+bool detect_contact(const ApproachModel& m, const Pose& from, const State& x_prev, double h, Run& run, Outcome& out) {
   const Pose to = pose_of(run.s.x);
   // distances by a displacement bound: since the last exact distance every point of the
   // tanker has moved at most `moved` (and of a swinging facility at most its share), so
@@ -225,11 +304,11 @@ bool detect_contact(const ApproachModel& m, const Pose& from, const State& x_pre
   if (run.last_distance - run.moved > run.domain_reach) return false;  // nothing to touch in this step
   if (!out.near_miss) {
     if (const auto hit = first_contact(m.outline_b, from, to, run.placed.domain_n, run.ws_domain)) {
-      out.near_miss = impact_of(m, interpolate_state(x_prev, run.s.x, hit->tau), run.s.time - sc.dt + hit->tau * sc.dt, *hit);
+      out.near_miss = impact_of(m, interpolate_state(x_prev, run.s.x, hit->tau), run.s.time - h + hit->tau * h, *hit);
     }
   }
   if (const auto hit = first_contact(m.outline_b, from, to, run.placed.outline_n, run.ws_outline)) {
-    out.collision = impact_of(m, interpolate_state(x_prev, run.s.x, hit->tau), run.s.time - sc.dt + hit->tau * sc.dt, *hit);
+    out.collision = impact_of(m, interpolate_state(x_prev, run.s.x, hit->tau), run.s.time - h + hit->tau * h, *hit);
     out.status = RunStatus::kCollision;
     out.reason = "the tanker touched the facility";
     out.min_distance = 0.0;
@@ -263,6 +342,7 @@ Outcome simulate_approach(const ApproachModel& m, const ApproachCase& c,
   if (trace) trace->clear();
   Run run;
   start_run(m, c, run, out);
+  double substep = sc.dt;  // the adaptive integrator's next substep to try [s]
 
   while (true) {
     // what the mooring master sees; the failure and the aborts; the environment now
@@ -277,25 +357,30 @@ Outcome simulate_approach(const ApproachModel& m, const ApproachCase& c,
     const detail::Reference ref = detail::reference_for(sc, run.phase, k, env, run.tr);
     const int telegraph = detail::give_orders(m, fail, k, env, ref, run);
 
+    // the length of this step: dt, or k dt for the adaptive integrator
+    const int multiple = step_multiple(m, fail, k, run, out, trace != nullptr);
+    const double h = multiple == 1 ? sc.dt : multiple * sc.dt;
+
     // the conduct of the manoeuvre proper: until connected, never after an abort
     if ((run.phase == Phase::kApproach || run.phase == Phase::kDeparture) && !out.abort_time) {
-      run.conduct.observe(run.s.time, sc.dt, run.ap, run.tugs_made_fast ? run.n_tugs : 0, m.vessel.rudder.max_angle,
+      run.conduct.observe(run.s.time, h, run.ap, run.tugs_made_fast ? run.n_tugs : 0, m.vessel.rudder.max_angle,
                           k.across, k.u_track - ref.u_ref);
     }
 
-    const ExternalForces ext = tugs_and_hawser(m, env, run, out);
+    const ExternalForces ext = tugs_and_hawser(m, env, h, multiple, run, out);
     if (trace) sample_trace(m, k, env, ext.hawser_tension, telegraph, run, out, *trace);
 
     // one step of the ship, then the facility swings and the contact detection
     const Pose from = pose_of(run.s.x);
     const State x_prev = run.s.x;
-    if (!step_ship(m, env, ext.tau_b, telegraph, run, out)) {
+    ++out.steps;
+    if (!step_ship(m, env, ext, telegraph, h, substep, run, out)) {
       out.status = RunStatus::kDiverged;
       out.reason = "the state became non-finite";
       break;
     }
-    swing_facility(m, run);
-    if (detect_contact(m, from, x_prev, run, out)) break;
+    swing_facility(m, h, run);
+    if (detect_contact(m, from, x_prev, h, run, out)) break;
   }
 
   finish_run(run, out);

@@ -79,6 +79,24 @@ const char* status_name(RunStatus s) noexcept;
 
 enum class ScenarioKind { kApproach, kDeparture };
 
+/// How the run is integrated in time (docs/physics.md §1).
+///   kRk4       the reference: every step dt, the ship by one RK4 step, the mooring master
+///              looking every step (deciding every control_interval).
+///   kAdaptive  steps of k dt (k >= 1) where nothing happens, the ship over each by the
+///              Bogacki–Shampine 3(2) pair under AdaptiveTolerance (vessel.hpp), the master
+///              deciding once a step at most; the step is dt again near every event that
+///              a step's start decides: the failure's position or time and anything after
+///              it, the tugs made fast, the connection zone, the end of the hold, the call-off
+///              time, the timeout, a trace sample, and the facility's domain (a step moves
+///              no point of the tanker more than a quarter of the distance bound to it).
+///              Far out the step grows with the distance to go, as a mooring master decides
+///              every few seconds close in and far less often kilometres out:
+///              control_interval max(1, min(4, d / 1000 m)) (assumption). Departures and
+///              emergencies run at dt throughout.
+enum class Integrator { kRk4, kAdaptive };
+/// "rk4" or "adaptive".
+const char* integrator_name(Integrator i) noexcept;
+
 /// The planned manoeuvre, relative to the facility.
 struct ApproachScenario {
   ScenarioKind kind = ScenarioKind::kApproach;
@@ -99,7 +117,8 @@ struct ApproachScenario {
   double abort_corridor = 0.0;     ///< ... widened by d tan(this) at distance to go d: a funnel [rad]
   double abort_missed_by = 0.0;    ///< ... or when within connect_tolerance of the point's abeam further off the track than this [m]; 0: never
   double abort_after = 0.0;        ///< ... or when not connected this long after the start [s]; 0: never
-  double dt = 0.5;                 ///< time step [s]
+  double dt = 0.5;                 ///< time step [s] (the reference's; the adaptive integrator's smallest)
+  Integrator integrator = Integrator::kRk4;  ///< the reference unless a file says otherwise
   double max_duration = 0.0;       ///< timeout [s]
   double trace_interval = 10.0;    ///< decimation of the trace [s]
 };
@@ -163,6 +182,8 @@ struct Outcome {
   std::optional<double> failure_time;     ///< when it happened [s]
   std::optional<double> abort_time;       ///< when the mooring master aborted [s]
   Conduct conduct;                        ///< how the orders were given until connected (conduct.hpp)
+  long steps = 0;                         ///< time steps taken (the loop's; not stored)
+  long evaluations = 0;                   ///< evaluations of the ship's derivative (not stored)
 };
 
 /// The environment of one run and its failure (failure.hpp: squalls and tide rips change

@@ -1,8 +1,10 @@
 // Vessel loads, equations of motion and the fixed-step integrator; see vessel.hpp.
 #include "engine/vessel.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+#include "engine/embedded_rk.hpp"
 #include "engine/rk4.hpp"
 #include "engine/units.hpp"
 
@@ -160,6 +162,63 @@ bool step(const Vessel& v, VesselState& s, const Orders& o, const Environment& e
   s.rudder = delta1;
   s.engine = e1;
   s.time += dt;
+  return true;
+}
+
+bool step_adaptive(const Vessel& v, VesselState& s, const Orders& o, const Environment& env,
+                   const Eigen::Vector3d& tau0_b, const Eigen::Vector3d& tau1_b, double h,
+                   const AdaptiveTolerance& tol, double& substep, AdaptiveCount& count) noexcept {
+  State x = s.x;
+  double delta = s.rudder;
+  EngineState e = s.engine;
+  State k1;
+  bool have_k1 = false;  // first same as last: the actuation is continuous between substeps
+  double t = 0.0;
+  double hs = std::clamp(substep, tol.min_substep, h);
+  while (t < h) {
+    // the last substep ends exactly at h (no sliver left over); the controller's own
+    // proposal is kept for the next call
+    const double planned = hs;
+    if (hs >= h - t || h - t - hs < 1e-9 * h) hs = h - t;
+    const double delta1 = advance_rudder(v.rudder, delta, o.rudder, hs);
+    const EngineState e1 = advance_engine(v.engine, e, o.rps, hs);
+    const double delta0 = delta, n0 = e.n, n1 = e1.n, span = hs, start = t;
+    const auto f = [&](double tau, const State& y) {
+      const double k = tau / span;
+      const Actuation a{delta0 + k * (delta1 - delta0), n0 + k * (n1 - n0)};
+      const double along = (start + tau) / h;  // of the whole step, for the extra load
+      return derivative(v, y, a, env, Eigen::Vector3d(tau0_b + along * (tau1_b - tau0_b)));
+    };
+    if (!have_k1) {
+      k1 = f(0.0, x);
+      ++count.evaluations;
+    }
+    const Bs32Step<State> st = bs32_step(f, 0.0, x, k1, hs);
+    count.evaluations += 3;
+    double err = 0.0;
+    for (int i = 0; i < 6; ++i) err = std::max(err, std::abs(st.err[i]) / tol.atol[i]);
+    const bool finite = st.x1.allFinite() && std::isfinite(err);
+    if (!finite && hs <= tol.min_substep) return false;
+    if (finite && (err <= 1.0 || hs <= tol.min_substep)) {
+      x = st.x1;
+      delta = delta1;
+      e = e1;
+      t += hs;
+      k1 = st.k4;
+      have_k1 = st.k4.allFinite();
+      ++count.substeps;
+      hs *= err > 0.0 ? std::clamp(0.9 * std::cbrt(1.0 / err), 0.2, 4.0) : 4.0;
+      substep = std::max(hs, planned);
+    } else {
+      ++count.rejected;
+      hs = std::max(tol.min_substep, hs * (finite ? std::clamp(0.9 * std::cbrt(1.0 / err), 0.2, 0.9) : 0.2));
+    }
+  }
+  x[kPsi] = wrap_pi(x[kPsi]);
+  s.x = x;
+  s.rudder = delta;
+  s.engine = e;
+  s.time += h;
   return true;
 }
 

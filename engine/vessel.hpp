@@ -1,5 +1,6 @@
 // One vessel in the horizontal plane: the model (read-only, shared by threads), its state,
-// the forces on it and the fixed-step integrator (docs/physics.md §1-2).
+// the forces on it and the integrators: fixed-step RK4 (the reference) and the adaptive
+// Bogacki–Shampine 3(2) pair (docs/physics.md §1-2).
 //
 // Equations (Yasukawa & Yoshimura 2015 eq. (4), written in the velocity relative to the
 // water, which is exact for a uniform current, Fossen 2021 Property 10.1; a current that
@@ -133,6 +134,33 @@ struct Orders {
 /// last finite state, when the new state is not finite (the run is then `diverged`).
 bool step(const Vessel& v, VesselState& s, const Orders& o, const Environment& env,
           const Eigen::Vector3d& tau_ext_b, double dt) noexcept;
+
+/// The local error tolerance of step_adaptive(), per state component: a substep is kept
+/// when |e_i| <= atol_i for every i (absolute: the positions are coordinates in n, whose
+/// relative error means nothing). Defaults (assumption, chosen so that the adaptive run's
+/// error stays well inside the reference's own dt 0.5 s vs 0.1 s difference): 1 mm, 1 mm,
+/// 1e-6 rad, 1e-5 m/s, 1e-5 m/s, 1e-7 rad/s per substep.
+struct AdaptiveTolerance {
+  State atol = (State() << 1e-3, 1e-3, 1e-6, 1e-5, 1e-5, 1e-7).finished();
+  double min_substep = 0.01;  ///< [s]: a substep this short is kept whatever its error
+};
+
+/// What step_adaptive() did, added to (the run's figures).
+struct AdaptiveCount {
+  long substeps = 0, rejected = 0, evaluations = 0;
+};
+
+/// Advances s by h [s] (the caller's step, e.g. several reference dt) with the
+/// Bogacki–Shampine 3(2) pair (embedded_rk.hpp) in substeps under tol: the actuators move
+/// at their rate limits substep by substep (linear in time within each, as step() does),
+/// the environment is held over h and the extra load goes linearly from tau0_b at its
+/// start to tau1_b at its end (a tug building up its pull over a step of several seconds). substep [s] is the substep to try first
+/// and returns the controller's next one (h_new = h clamp(0.9 (1/err)^(1/3), 0.2, 4), err
+/// the largest |e_i| / atol_i). Returns false, leaving s at the last finite state, when the
+/// state does not stay finite even at tol.min_substep.
+bool step_adaptive(const Vessel& v, VesselState& s, const Orders& o, const Environment& env,
+                   const Eigen::Vector3d& tau0_b, const Eigen::Vector3d& tau1_b, double h,
+                   const AdaptiveTolerance& tol, double& substep, AdaptiveCount& count) noexcept;
 
 /// Shaft speed [rev/s] at which the vessel runs straight at speed [m/s] in still water
 /// (self-propulsion point), found by bisection on [0, 3 x full ahead].

@@ -108,6 +108,9 @@ std::uint64_t case_key(std::uint64_t inputs, const scenarios::Campaign& c, const
   const engine::Environment& e = run.env;
   const engine::FailureParams& p = run.failure.p;
   h = fnv1a(h, fmt::format("dt={:.17g};T={:.17g};", s.dt, s.max_duration));
+  // the reference integrator's keys are those from before there was a choice (its results
+  // are unchanged); any other integrator is named, so its results never meet the reference's
+  if (s.integrator != engine::Integrator::kRk4) h = fnv1a(h, fmt::format("integrator={};", engine::integrator_name(s.integrator)));
   h = fnv1a(h, fmt::format("env={:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g};", e.wind_speed, e.wind_from,
                            e.hs, e.tp, e.waves_from, e.current_n.x(), e.current_n.y()));
   h = fnv1a(h, fmt::format("failure={};", engine::failure_name(run.failure.type)));

@@ -218,6 +218,8 @@ std::vector<Problem> read_campaign(const fs::path& path, Campaign& c) {
     if (auto sim = root.table("simulation", false)) {
       if (const auto dt = sim->optional_number("time_step_s", toml_reader::kTimeStep)) c.base.model.scenario.dt = *dt;
       if (const auto t = sim->optional_number("max_duration_s", toml_reader::kMaxDuration)) c.base.model.scenario.max_duration = *t;
+      if (const auto i = sim->optional_choice("integrator", {"rk4", "adaptive"}))
+        c.base.model.scenario.integrator = *i == "adaptive" ? eng::Integrator::kAdaptive : eng::Integrator::kRk4;
       sim->finish();
     }
 

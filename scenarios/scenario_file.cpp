@@ -100,6 +100,8 @@ void read_approach(Section& root, eng::ApproachScenario& a) {
   }
   a.area_radius = s->number("area_radius_m", kPositive).value_or(1.0);
   a.dt = s->number("time_step_s", toml_reader::kTimeStep).value_or(0.5);
+  if (const auto i = s->optional_choice("integrator", {"rk4", "adaptive"}))
+    a.integrator = *i == "adaptive" ? eng::Integrator::kAdaptive : eng::Integrator::kRk4;
   a.max_duration = s->number("max_duration_s", toml_reader::kMaxDuration).value_or(1.0);
   a.trace_interval = s->optional_number("trace_interval_s", kPositive).value_or(10.0);
   s->finish();

@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "engine/approach.hpp"
@@ -184,6 +185,56 @@ TEST_SUITE("engine/approach") {
       CHECK((connection - bow).norm() == doctest::Approx(3000.0).epsilon(1e-9));
       CHECK((connection - bow).dot(ahead) == doctest::Approx(3000.0).epsilon(1e-9));
     }
+  }
+
+  TEST_CASE("the adaptive integrator ends the bundled runs as the reference does, in a fraction of its steps") {
+    // what the risk numbers take from a run: the same status, the same contacts with the
+    // impact speeds within 0.02 m/s (issue 16), the connection within 1 % of its time. Not
+    // checked: the peak hawser tension and the minimum distance of a run called off, which
+    // move by tens of percent with the integration of the final approach (docs/store.md,
+    // "The adaptive integrator against the reference")
+    for (const char* stem : {"calm", "beam_current_wind", "drift_into_fpso", "onshore_wind", "turret_calm"}) {
+      CAPTURE(std::string(stem));
+      auto sc = bundled_case(stem);
+      const Outcome ref = simulate_approach(sc.model, sc.run);
+      sc.model.scenario.integrator = Integrator::kAdaptive;
+      const Outcome ada = simulate_approach(sc.model, sc.run);
+      CAPTURE(std::string(status_name(ref.status)));
+      CAPTURE(std::string(status_name(ada.status)));
+      CHECK(ada.status == ref.status);
+      CHECK(ada.time_to_connect.has_value() == ref.time_to_connect.has_value());
+      if (ref.time_to_connect && ada.time_to_connect)
+        CHECK(std::abs(*ada.time_to_connect - *ref.time_to_connect) < 0.01 * *ref.time_to_connect);
+      CHECK(ada.collision.has_value() == ref.collision.has_value());
+      if (ref.collision && ada.collision) CHECK(std::abs(ada.collision->speed - ref.collision->speed) < 0.02);
+      CHECK(ada.near_miss.has_value() == ref.near_miss.has_value());
+      if (ref.near_miss && ada.near_miss) CHECK(std::abs(ada.near_miss->speed - ref.near_miss->speed) < 0.02);
+      // fewer steps and fewer evaluations of the ship
+      CHECK(ada.steps < ref.steps);
+      CHECK(ada.evaluations < ref.evaluations);
+      // and the adaptive run is as repeatable as the reference
+      const Outcome again = simulate_approach(sc.model, sc.run);
+      CHECK(again.end_time == ada.end_time);
+      CHECK(again.min_distance == ada.min_distance);
+      CHECK(again.steps == ada.steps);
+    }
+  }
+
+  TEST_CASE("a failure at a distance happens on the reference's time grid under the adaptive integrator") {
+    // the step shrinks to dt before the failure's position: the failure time is a multiple
+    // of dt, and within a few steps of the reference's
+    auto sc = bundled_case("calm");
+    sc.run.failure.type = FailureType::kEngine;
+    sc.run.failure.at_distance = 1000.0;
+    const Outcome ref = simulate_approach(sc.model, sc.run);
+    sc.model.scenario.integrator = Integrator::kAdaptive;
+    const Outcome ada = simulate_approach(sc.model, sc.run);
+    REQUIRE(ref.failure_time);
+    REQUIRE(ada.failure_time);
+    const double dt = sc.model.scenario.dt;
+    CHECK(std::fmod(*ada.failure_time, dt) == 0.0);
+    CHECK(std::abs(*ada.failure_time - *ref.failure_time) <= 20.0 * dt);
+    CHECK(ada.status == ref.status);
   }
 
   TEST_CASE("a run is bitwise repeatable") {

@@ -1,10 +1,11 @@
-// engine/vessel: the equations of motion and the integrator.
+// engine/vessel: the equations of motion and the integrators.
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <initializer_list>
 #include <limits>
 
+#include "engine/embedded_rk.hpp"
 #include "engine/rk4.hpp"
 #include "engine/trials.hpp"
 #include "engine/units.hpp"
@@ -100,6 +101,84 @@ TEST_SUITE("engine/vessel") {
       CHECK(ratio > 14.0);
       CHECK(ratio < 18.0);
     }
+  }
+
+  TEST_CASE("the Bogacki-Shampine pair is third order, its estimate second, and its dense output third") {
+    // the same x' = x cos t: halving the step divides the global error of x1 by 8, the
+    // local error estimate of one step by 8 (it is the second-order solution's, O(h^3)),
+    // and the dense output's error at mid-step by about 16 (local, O(h^4))
+    const auto f = [](double t, const double& x) { return x * std::cos(t); };
+    const auto exact = [](double t) { return std::exp(std::sin(t)); };
+    const auto error = [&](int steps) {
+      const double h = 2.0 / steps;
+      double x = 1.0;
+      for (int i = 0; i < steps; ++i) x = bs32_step(f, i * h, x, f(i * h, x), h).x1;
+      return std::abs(x - exact(2.0));
+    };
+    for (const int n : {20, 40, 80}) {
+      CAPTURE(n);
+      const double ratio = error(n) / error(2 * n);
+      CHECK(ratio > 7.0);
+      CHECK(ratio < 9.0);
+    }
+    const auto one = [&](double h) { return bs32_step(f, 0.3, exact(0.3), f(0.3, exact(0.3)), h); };
+    for (const double h : {0.2, 0.1}) {
+      CAPTURE(h);
+      const auto a = one(h), b = one(0.5 * h);
+      const double estimate_ratio = std::abs(a.err) / std::abs(b.err);
+      CHECK(estimate_ratio > 6.5);
+      CHECK(estimate_ratio < 9.5);
+      // the estimate is of the right size: within a factor 3 of the lower order's true error
+      const double lower = std::abs(a.x1 - a.err - exact(0.3 + h));
+      CHECK(std::abs(a.err) > lower / 3.0);
+      CHECK(std::abs(a.err) < lower * 3.0);
+      const auto mid = [&](const Bs32Step<double>& s, double step) {
+        return std::abs(bs32_dense(exact(0.3), f(0.3, exact(0.3)), s.x1, s.k4, step, 0.5) - exact(0.3 + 0.5 * step));
+      };
+      const double dense_ratio = mid(a, h) / mid(b, 0.5 * h);
+      CHECK(dense_ratio > 12.0);
+      CHECK(dense_ratio < 24.0);
+    }
+  }
+
+  TEST_CASE("the adaptive step follows the RK4 reference within its tolerance, in fewer evaluations") {
+    // a 35 deg turn at speed for 120 s, in steps of 4 s (adaptive) against 0.05 s RK4
+    const Vessel v = bundled_vessel("kvlcc2");
+    const Environment env = offrisk::testing::mixed_weather();
+    VesselState start;
+    start.x[kU] = v.service_speed;
+    start.engine = {1.2, 1, 0.0};
+    const Orders o{35 * kDeg, 1.2};
+    VesselState ref = start, ada = start;
+    for (int i = 0; i < 2400; ++i) REQUIRE(step(v, ref, o, env, Eigen::Vector3d::Zero(), 0.05));
+    double substep = 0.5;
+    AdaptiveCount count;
+    for (int i = 0; i < 30; ++i) REQUIRE(step_adaptive(v, ada, o, env, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 4.0, {}, substep, count));
+    CHECK(ada.time == doctest::Approx(ref.time).epsilon(1e-12));
+    CHECK(ada.rudder == ref.rudder);
+    CHECK(ada.engine.n == ref.engine.n);
+    CAPTURE(count.substeps);
+    CAPTURE(count.rejected);
+    // 30 steps' worth of local tolerance (1 mm, 1e-5 m/s a substep) bounds what may pile up
+    // in 120 s of a hard turn; a 0.5 s RK4 run would take 960 evaluations
+    CHECK(std::hypot(ada.x[kX] - ref.x[kX], ada.x[kY] - ref.x[kY]) < 0.5);
+    CHECK(std::abs(ada.x[kU] - ref.x[kU]) < 1e-3);
+    CHECK(std::abs(ada.x[kR] - ref.x[kR]) < 1e-5);
+    CHECK(count.evaluations < 960);
+  }
+
+  TEST_CASE("a non-finite state ends an adaptive step and keeps the last finite state") {
+    const Vessel v = bundled_vessel("kvlcc2");
+    VesselState s;
+    s.x[kU] = 3.0;
+    const VesselState before = s;
+    Environment env;
+    env.current_n.x() = std::numeric_limits<double>::quiet_NaN();
+    double substep = 0.5;
+    AdaptiveCount count;
+    CHECK_FALSE(step_adaptive(v, s, {}, env, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 2.0, {}, substep, count));
+    CHECK(s.x == before.x);
+    CHECK(s.time == 0.0);
   }
 
   TEST_CASE("repeated runs are bitwise identical") {

@@ -56,4 +56,18 @@ TEST_SUITE("risk/matrix") {
     CHECK(risk::case_key(a, run) != k0);
     CHECK(risk::key_text(0x1234).size() == 16);
   }
+
+  TEST_CASE("the adaptive integrator gives other keys, the reference integrator those it always had") {
+    auto c = scenarios::load_campaign(source_path("scenarios/campaigns/west_africa_sectors.toml"));
+    REQUIRE(c.base.model.scenario.integrator == engine::Integrator::kRk4);  // the default
+    const risk::Matrix m = risk::expand_matrix(c);
+    const engine::ApproachCase run = risk::make_case(c, m.cells[0], m.cases[1]);
+    // the reference's key is the one from before the choice existed: its text has no integrator
+    const std::uint64_t rk4 = risk::case_key(c, run);
+    c.base.model.scenario.integrator = engine::Integrator::kAdaptive;
+    const std::uint64_t adaptive = risk::case_key(c, run);
+    CHECK(adaptive != rk4);
+    c.base.model.scenario.integrator = engine::Integrator::kRk4;
+    CHECK(risk::case_key(c, run) == rk4);
+  }
 }
