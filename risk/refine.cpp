@@ -247,13 +247,24 @@ Proposal propose(const RefineTable& t, const RefineOptions& o) {
     const RefineCell& cell = t.cells[e];
     int cases_per_child = 1;
     for (std::size_t f = 0; f < t.failures.size(); ++f) cases_per_child += static_cast<int>(ix.cut(t, e, f).size());
-    // the cell: along its heaviest differing axis
-    const auto best = std::max_element(weight[e].begin(), weight[e].end());
-    if (*best > 0.0) {
+    // the cell: along its heaviest differing axis where the children are no narrower than
+    // the minimum width (the first of equal weights)
+    int best = -1;
+    bool differs = false;
+    for (int axis = 0; axis < kAxes; ++axis) {
+      const auto ax = static_cast<std::size_t>(axis);
+      if (!(weight[e][ax] > 0.0)) continue;
+      differs = true;
+      if (0.5 * cell.span[ax].width() < o.min_width[ax]) continue;
+      if (best < 0 || weight[e][ax] > weight[e][static_cast<std::size_t>(best)]) best = axis;
+    }
+    if (differs && best < 0) {
+      ++p.splits_at_resolution;
+    } else if (best >= 0) {
       if (cell_depth(t, e) >= o.max_depth) {
         ++p.splits_skipped;
       } else {
-        all.push_back({cell.probability * *best, 0, e, static_cast<int>(best - weight[e].begin()), -1, 2 * cases_per_child});
+        all.push_back({cell.probability * weight[e][static_cast<std::size_t>(best)], 0, e, best, -1, 2 * cases_per_child});
       }
     }
     // its positions: both sides of an indicator change
@@ -268,6 +279,10 @@ Proposal propose(const RefineTable& t, const RefineOptions& o) {
       }
       for (const int k : split) {
         const PositionNode& n = rf.positions[static_cast<std::size_t>(k)];
+        if (n.span_m.width() > 0.0 && 0.5 * n.span_m.width() < o.min_position_interval) {
+          ++p.splits_at_resolution;
+          continue;
+        }
         if (!(n.span_m.width() > 0.0) || position_depth(rf, k) >= o.max_depth) {
           ++p.splits_skipped;
           continue;

@@ -30,10 +30,13 @@
 //     common position interval (where one cell resolved an interval into finer positions
 //     with mixed outcomes and the other did not, that is resolution, not a difference).
 //     Both cells of a differing pair are bisected along that axis (one axis per cell and
-//     round: the one whose differences weigh most); children sit at ± a quarter of the
+//     round: the one whose differences weigh most among those where the children would be
+//     no narrower than RefineOptions::min_width; a cell at that width along every axis
+//     it differs on is at its resolution, and left); children sit at ± a quarter of the
 //     parent's width and take half of its probability each (uniform within the box).
 //   - Within a leaf cell, two adjacent positions of one failure with different
-//     indicators are both bisected: children at ± a quarter of the position's width with
+//     indicators are both bisected (unless the children would be narrower than
+//     RefineOptions::min_position_interval): children at ± a quarter of the position's width with
 //     half of its p_k|f each. Position nodes are global per failure (a tree whose roots
 //     are the campaign's positions); which of them a cell runs is its *cut*: the nodes it
 //     has Cases at that no finer node of the same cell supersedes. A cell's children
@@ -130,6 +133,11 @@ struct RefineOptions {
   /// are left out, smallest first [-]: together they cannot move P by more. 0: none.
   double negligible_probability = 0.0;
   int max_depth = 16;                     ///< a cell or position this many splits deep is not split again
+  /// A cell is not bisected along an axis where its children would be narrower than this,
+  /// in the axis's unit (indexed by Axis); 0: no limit. offrisk refine takes the campaign's
+  /// [refinement] (scenarios/campaign_file.hpp RefinementLimits).
+  std::array<double, kAxes> min_width{};
+  double min_position_interval = 0.0;     ///< ... nor a position into intervals narrower than this [m]; 0: no limit
 };
 
 /// What a round adds: new cells (their parent an index into the table's cells), new
@@ -146,6 +154,7 @@ struct Proposal {
   int cells_split = 0;                 ///< cells bisected
   int positions_split = 0;             ///< (cell, failure, position) bisections
   int splits_skipped = 0;              ///< splits found but left out by the budget or max_depth
+  int splits_at_resolution = 0;        ///< differences left unsplit: the cell or position is at its minimum width
   int splits_neglected = 0;            ///< splits left out as negligible (RefineOptions::negligible_probability)
   double neglected_probability = 0.0;  ///< the sum of their priorities [-]
 };

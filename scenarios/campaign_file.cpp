@@ -223,6 +223,17 @@ std::vector<Problem> read_campaign(const fs::path& path, Campaign& c) {
       sim->finish();
     }
 
+    if (auto r = root.table("refinement", false)) {
+      RefinementLimits& l = c.refinement;
+      if (const auto v = r->optional_number("min_direction_width_deg", kPositive)) l.min_direction_width = *v;
+      if (const auto v = r->optional_number("min_wind_speed_width_knots", kPositive)) l.min_wind_speed_width = *v * eng::kKnot;
+      if (const auto v = r->optional_number("min_hs_width_m", kPositive)) l.min_hs_width = *v;
+      if (const auto v = r->optional_number("min_current_speed_width_knots", kPositive))
+        l.min_current_speed_width = *v * eng::kKnot;
+      if (const auto v = r->optional_number("min_position_interval_m", kPositive)) l.min_position_interval = *v;
+      r->finish();
+    }
+
     if (auto sampling = root.table("sampling", false)) {
       c.sampling = read_sampling(*sampling);
       sampling->finish();

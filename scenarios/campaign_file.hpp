@@ -84,6 +84,21 @@ struct InputFile {
   std::string content;
 };
 
+/// How fine refinement rounds may cut the campaign's cells and failure positions
+/// (`[refinement]`, risk/refine.hpp): a split whose children would be narrower than these
+/// is not made. Defaults (assumption): about the resolution of the climate statistics a
+/// campaign is built from — scatter diagrams and roses come in bins of 0.5 m of Hs, 1–2 m/s
+/// of wind and 22.5–30° of direction, so halving below a quarter of that resolves nothing
+/// the climate says — and, for a failure position, 10 m: about 10 s of the approach at a
+/// knot and a half, well inside the detection delay.
+struct RefinementLimits {
+  double min_direction_width = 5.0;        ///< wind, waves and current directions [deg]
+  double min_wind_speed_width = 1852.0 / 3600.0;         ///< 1 kn [m/s]
+  double min_hs_width = 0.25;              ///< [m]
+  double min_current_speed_width = 0.1 * 1852.0 / 3600.0;  ///< 0.1 kn [m/s]
+  double min_position_interval = 10.0;     ///< a failure position's interval of distance to go [m]
+};
+
 struct Campaign {
   std::string name;
   Scenario base;  ///< the single-run scenario every Case starts from (its environment is replaced)
@@ -98,6 +113,7 @@ struct Campaign {
   double approaches_per_year = 0.0;
   std::uint64_t seed = 0;
   std::optional<SamplingSpec> sampling;  ///< nullopt: a grid campaign (no [sampling] table)
+  RefinementLimits refinement;            ///< [refinement], or its defaults
   std::vector<InputFile> inputs;  ///< every file read, in the order read
 };
 

@@ -5,7 +5,10 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <fstream>
 #include <functional>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "risk/matrix.hpp"
@@ -13,6 +16,7 @@
 #include "risk/rounds.hpp"
 #include "scenarios/campaign_file.hpp"
 #include "tests/support.hpp"
+#include "tests/temp_file.hpp"
 
 using namespace offrisk;
 using risk::Axis;
@@ -253,6 +257,79 @@ TEST_SUITE("risk/refine") {
     CHECK(fewer.cases.size() < all.cases.size());
     CHECK(fewer.cases.size() > 0);
     CHECK(fewer.neglected_probability <= small.negligible_probability);
+  }
+
+  TEST_CASE("with minimum widths refinement stops at them, and a cell at its width on one axis splits along another") {
+    // the region of the first test, bounded in wind direction and failure position: with no
+    // limit the rounds go on to max_depth; with 5 deg and 40 m they stop at those widths
+    const Oracle region = [](const risk::RefineCell& c, double d) {
+      return c.value[kWind] >= 50.0 && c.value[kWind] <= 110.0 && d < 400.0;
+    };
+    risk::RefineOptions limits;
+    limits.min_width[kWind] = 5.0;
+    limits.min_position_interval = 40.0;
+    RefineTable t = synthetic(0.01);
+    run(t, region);
+    int rounds = 0;
+    for (int round = 2; round < 40; ++round, ++rounds) {
+      limits.round = round;
+      const risk::Proposal p = risk::propose(t, limits);
+      if (p.cases.empty()) {
+        CHECK(p.splits_at_resolution > 0);  // differences remain, at the resolution asked for
+        break;
+      }
+      risk::apply(t, p);
+      run(t, region);
+    }
+    CHECK(rounds > 0);
+    CHECK(rounds < 12);
+    for (const risk::RefineCell& c : t.cells) CHECK(c.span[kWind].width() >= 5.0);
+    for (const risk::PositionNode& n : t.failures[0].positions) CHECK(n.span_m.width() >= 40.0);
+    // and P is still near the exact one (the boundary cells resolved to 5 deg and 40 m)
+    const double exact = 0.01 * (60.0 / 180.0) * (0.5 * 400.0 / 650.0);
+    CHECK(std::abs(probability(t) - exact) / exact < 0.1);
+
+    // two cells differing along the wind and the current: at the wind's minimum width the
+    // split goes along the current, the other differing axis, even though it weighs less
+    RefineTable two = synthetic(0.01, true);
+    run(two, [](const risk::RefineCell& c, double) { return c.value[kWind] > 70.0 || (c.value[kCurrent] < 100.0 && c.value[kWind] > 40.0); });
+    risk::RefineOptions wide_wind;
+    wide_wind.min_width[kWind] = 30.0;  // no wind sector may be halved
+    const risk::Proposal p = risk::propose(two, wide_wind);
+    REQUIRE(p.cells_split > 0);
+    for (const risk::RefineCell& c : p.cells) CHECK(c.split_axis == Axis::kCurrentTowards);
+  }
+
+  TEST_CASE("a campaign's [refinement] sets the minimum widths, and without it the stated defaults hold") {
+    const std::string path = offrisk::testing::source_path("tests/data/refine_campaign.toml");
+    const scenarios::Campaign plain = scenarios::load_campaign(path);
+    CHECK(plain.refinement.min_direction_width == 5.0);
+    CHECK(plain.refinement.min_wind_speed_width == doctest::Approx(0.514444).epsilon(1e-5));  // 1 kn
+    CHECK(plain.refinement.min_hs_width == 0.25);
+    CHECK(plain.refinement.min_current_speed_width == doctest::Approx(0.0514444).epsilon(1e-5));  // 0.1 kn
+    CHECK(plain.refinement.min_position_interval == 10.0);
+
+    // the same file with a [refinement] table (and its scenario by absolute path)
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string body = text.str();
+    const std::string scenario_line = "scenario = \"short_approach.toml\"";
+    REQUIRE(body.find(scenario_line) != std::string::npos);
+    body.replace(body.find(scenario_line), scenario_line.size(),
+                 "scenario = \"" + offrisk::testing::source_path("tests/data/short_approach.toml") + "\"");
+    body += "\n[refinement]\nmin_direction_width_deg = 2.5\nmin_wind_speed_width_knots = 2\nmin_hs_width_m = 0.5\n"
+            "min_current_speed_width_knots = 0.2\nmin_position_interval_m = 25\n";
+    const offrisk::testing::TempFile file("refinement_campaign");
+    const std::string toml = file.path + ".toml";
+    { std::ofstream(toml) << body; }
+    const scenarios::Campaign set = scenarios::load_campaign(toml);
+    std::remove(toml.c_str());
+    CHECK(set.refinement.min_direction_width == 2.5);
+    CHECK(set.refinement.min_wind_speed_width == doctest::Approx(2.0 * 1852.0 / 3600.0).epsilon(1e-12));
+    CHECK(set.refinement.min_hs_width == 0.5);
+    CHECK(set.refinement.min_current_speed_width == doctest::Approx(0.2 * 1852.0 / 3600.0).epsilon(1e-12));
+    CHECK(set.refinement.min_position_interval == 25.0);
   }
 
   TEST_CASE("sectors round a full circle are neighbours across north") {

@@ -154,12 +154,20 @@ void refine(const RefineFlags& o) {
     ro.round = last + 1;
     ro.near_miss_counts = near_miss_counts;
     if (left) ro.max_cases = *left;
+    const scenarios::RefinementLimits& lim = c.refinement;  // the campaign's [refinement], or its defaults
+    ro.min_width = {lim.min_direction_width, lim.min_direction_width, lim.min_direction_width, lim.min_wind_speed_width,
+                    lim.min_hs_width, lim.min_current_speed_width};
+    ro.min_position_interval = lim.min_position_interval;
     if (rounds.back().probability_per_approach)
       ro.negligible_probability = o.negligible_fraction * o.tolerance * *rounds.back().probability_per_approach;
     const risk::Proposal p = risk::propose(s.table, ro);
     if (p.cases.empty()) {
       stop_rule = p.splits_skipped > 0 && left ? fmt::format("run budget of {} spent", o.max_runs)
                   : p.splits_skipped > 0      ? std::string("every change is at the maximum refinement depth")
+                  : p.splits_at_resolution > 0
+                      ? fmt::format("every change left ({}) is at the campaign's minimum cell width or position "
+                                    "interval ([refinement])",
+                                    p.splits_at_resolution)
                   : p.splits_neglected > 0
                       ? fmt::format("the {} remaining splits could move P by {:.3g} at most (negligible)",
                                     p.splits_neglected, p.neglected_probability)
@@ -177,8 +185,10 @@ void refine(const RefineFlags& o) {
         throw std::runtime_error(fmt::format("round {}: a new case has the stored key {}", ro.round, keys.back()));
     }
     db::insert_round_proposal(store, id, ro.round, s.table, p, keys);
-    std::fprintf(stderr, "round %d: %d cells and %d positions bisected, %zu new runs (%d negligible splits left out)\n",
-                 ro.round, p.cells_split, p.positions_split, p.cases.size(), p.splits_neglected);
+    std::fprintf(stderr,
+                 "round %d: %d cells and %d positions bisected, %zu new runs (%d negligible splits left out, %d at the "
+                 "minimum width)\n",
+                 ro.round, p.cells_split, p.positions_split, p.cases.size(), p.splits_neglected, p.splits_at_resolution);
   }
 
   // the stop rule on the last round, and the summary
