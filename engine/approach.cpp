@@ -44,8 +44,6 @@ using detail::Run;
 constexpr double kMinDistanceTolerance = 0.5;
 
 // the adaptive integrator's step (approach.hpp, Integrator::kAdaptive); assumptions
-constexpr double kFarDistance = 1000.0;    // the decision interval grows beyond this distance to go [m] ...
-constexpr double kMaxDecisionFactor = 4.0; // ... to at most this many control intervals [-]
 constexpr double kGapFraction = 0.25;      // a step moves no point more than this part of the gap to the domain [-]
 constexpr double kEventFraction = 0.5;     // ... nor the bow more than this part of the way to a distance event [-]
 constexpr double kSpeedFloor = 0.05;       // the speed bound never taken below this [m/s]
@@ -82,8 +80,11 @@ int step_multiple(const ApproachModel& m, const FailureSpec& fail, const Look& k
     if (error > 0.0) w += error / m.facility.weathervane_time * facility_radius(m.facility);
   }
   w = std::max(w, kSpeedFloor);
-  // the mooring master's decision interval, growing with the distance to go
-  double h = m.autopilot.control_interval * std::clamp(k.d / kFarDistance, 1.0, kMaxDecisionFactor);
+  // at most the mooring master's decision interval: a step is one look of his. Not grown
+  // with the distance to go: deciding every 8 s instead of 2 s far out held the track
+  // better in 25 kn of wind, and 53 of the 3240 Cases of west_africa_sectors.toml that the
+  // reference calls off a kilometre out went on to a near miss or a collision (docs/store.md §3)
+  double h = m.autopilot.control_interval;
   // the domain
   h = std::min(h, kGapFraction * (run.last_distance - run.moved - run.domain_reach) / w);
   // distances to go and off the track that a step's start decides on

@@ -89,9 +89,9 @@ enum class ScenarioKind { kApproach, kDeparture };
 ///              it, the tugs made fast, the connection zone, the end of the hold, the call-off
 ///              time, the timeout, a trace sample, and the facility's domain (a step moves
 ///              no point of the tanker more than a quarter of the distance bound to it).
-///              Far out the step grows with the distance to go, as a mooring master decides
-///              every few seconds close in and far less often kilometres out:
-///              control_interval max(1, min(4, d / 1000 m)) (assumption). Departures and
+///              A step is at most the autopilot's control_interval: the master decides as
+///              often as under the reference (a decision interval grown with the distance
+///              to go changed the outcomes, docs/store.md §3). Departures, the hold and
 ///              emergencies run at dt throughout.
 enum class Integrator { kRk4, kAdaptive };
 /// "rk4" or "adaptive".
