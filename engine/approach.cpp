@@ -106,7 +106,6 @@ int step_multiple(const ApproachModel& m, const FailureSpec& fail, const Look& k
   };
   if (fail.type != FailureType::kNone && fail.at_time) until(*fail.at_time);
   if (run.phase == Phase::kApproach && sc.abort_after > 0.0) until(sc.abort_after);
-  if (run.phase == Phase::kHold) until(run.hold_start + sc.hold_duration);
   until(sc.max_duration);
   if (tracing) until(run.next_trace);
   if (!(h > 0.0)) return 1;

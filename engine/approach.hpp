@@ -86,7 +86,7 @@ enum class ScenarioKind { kApproach, kDeparture };
 ///              Bogacki–Shampine 3(2) pair under AdaptiveTolerance (vessel.hpp), the master
 ///              deciding once a step at most; the step is dt again near every event that
 ///              a step's start decides: the failure's position or time and anything after
-///              it, the tugs made fast, the connection zone, the end of the hold, the call-off
+///              it, the tugs made fast, the connection zone, the call-off funnel and
 ///              time, the timeout, a trace sample, and the facility's domain (a step moves
 ///              no point of the tanker more than a quarter of the distance bound to it).
 ///              A step is at most the autopilot's control_interval: the master decides as
