@@ -219,7 +219,20 @@ std::vector<Problem> read_campaign(const fs::path& path, Campaign& c) {
     if (auto sim = root.table("simulation", false)) {
       if (const auto dt = sim->optional_number("time_step_s", toml_reader::kTimeStep)) c.base.model.scenario.dt = *dt;
       if (const auto t = sim->optional_number("max_duration_s", toml_reader::kMaxDuration)) c.base.model.scenario.max_duration = *t;
+      if (const auto i = sim->optional_choice("integrator", {"rk4", "adaptive"}))
+        c.base.model.scenario.integrator = *i == "adaptive" ? eng::Integrator::kAdaptive : eng::Integrator::kRk4;
       sim->finish();
+    }
+
+    if (auto r = root.table("refinement", false)) {
+      RefinementLimits& l = c.refinement;
+      if (const auto v = r->optional_number("min_direction_width_deg", kPositive)) l.min_direction_width = *v;
+      if (const auto v = r->optional_number("min_wind_speed_width_knots", kPositive)) l.min_wind_speed_width = *v * eng::kKnot;
+      if (const auto v = r->optional_number("min_hs_width_m", kPositive)) l.min_hs_width = *v;
+      if (const auto v = r->optional_number("min_current_speed_width_knots", kPositive))
+        l.min_current_speed_width = *v * eng::kKnot;
+      if (const auto v = r->optional_number("min_position_interval_m", kPositive)) l.min_position_interval = *v;
+      r->finish();
     }
 
     if (auto sampling = root.table("sampling", false)) {
