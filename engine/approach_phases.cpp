@@ -28,7 +28,7 @@ constexpr double kCrabSpeedCap = 0.8;
 constexpr double kBackOffSpeed = 0.5;       // [m/s]
 constexpr double kBackOffTugFraction = 0.5; // [-]
 // ... unless it is closing faster than it could connect within this of the point
-// (assumption: about a ballast VLCC's head reach from 1 kn with its engine stopped)
+// (assumption, no source: where the bundled speed profile is already below 0.8 kn)
 constexpr double kCrashStopRange = 300.0;   // [m]
 
 Eigen::Vector2d bow_of(const ApproachModel& m, const State& x) {
@@ -200,20 +200,26 @@ bool emergency_clear(const ApproachModel& m, const FailureSpec& fail, const Look
 // ---------------------------------------------------------------------------------------
 // the mooring master's orders
 
-// the emergency procedure (failure.hpp): full astern, hard over to the roomier side,
-// every tug its hardest away from the facility
-void emergency_procedure(const ApproachModel& m, const Look& k, Run& run) noexcept {
+// every tug ordered to pull away from the facility at fraction of its bollard pull, a stern
+// tug straight astern
+void tugs_pull_away(const ApproachModel& m, Run& run, double fraction) noexcept {
   const State& x = run.s.x;
-  AutopilotState& ap = run.ap;
-  ap.telegraph = telegraph_index(Telegraph::kFullAstern);
-  ap.rudder = k.across >= 0.0 ? m.vessel.rudder.max_angle : -m.vessel.rudder.max_angle;
   const Eigen::Vector2d away_n = Eigen::Vector2d(x[kX], x[kY]) - m.facility.position_n;
   const double away_b = std::atan2(away_n.y(), away_n.x()) - x[kPsi];
   for (int i = 0; i < run.n_tugs; ++i) {
     const Tug& t = m.tugs[static_cast<std::size_t>(i)];
     const bool aft = t.attachment == TugAttachment::kStern || t.attachment == TugAttachment::kCentreLeadAft;
-    ap.tug[static_cast<std::size_t>(i)] = {t.bollard_pull, aft ? kPi : wrap_pi(away_b)};
+    run.ap.tug[static_cast<std::size_t>(i)] = {fraction * t.bollard_pull, aft ? kPi : wrap_pi(away_b)};
   }
+}
+
+// the emergency procedure (failure.hpp): full astern, hard over to the roomier side,
+// every tug its hardest away from the facility
+void emergency_procedure(const ApproachModel& m, const Look& k, Run& run) noexcept {
+  AutopilotState& ap = run.ap;
+  ap.telegraph = telegraph_index(Telegraph::kFullAstern);
+  ap.rudder = k.across >= 0.0 ? m.vessel.rudder.max_angle : -m.vessel.rudder.max_angle;
+  tugs_pull_away(m, run, 1.0);
 }
 
 // the operational call-off (no failure): the mooring master backs away under control, as
@@ -222,19 +228,12 @@ void emergency_procedure(const ApproachModel& m, const Look& k, Run& run) noexce
 // below half that); the rudder amidships (going astern it steers little); each tug pulls
 // away at kBackOffTugFraction of its bollard pull, a stern tug straight astern
 void back_off(const ApproachModel& m, const Look& k, Run& run) noexcept {
-  const State& x = run.s.x;
   AutopilotState& ap = run.ap;
   const int stop = telegraph_index(Telegraph::kStop), slow_astern = telegraph_index(Telegraph::kSlowAstern);
   if (k.u_track > -0.5 * kBackOffSpeed) ap.telegraph = slow_astern;
   else if (k.u_track < -kBackOffSpeed) ap.telegraph = stop;
   ap.rudder = 0.0;
-  const Eigen::Vector2d away_n = Eigen::Vector2d(x[kX], x[kY]) - m.facility.position_n;
-  const double away_b = std::atan2(away_n.y(), away_n.x()) - x[kPsi];
-  for (int i = 0; i < run.n_tugs; ++i) {
-    const Tug& t = m.tugs[static_cast<std::size_t>(i)];
-    const bool aft = t.attachment == TugAttachment::kStern || t.attachment == TugAttachment::kCentreLeadAft;
-    ap.tug[static_cast<std::size_t>(i)] = {kBackOffTugFraction * t.bollard_pull, aft ? kPi : wrap_pi(away_b)};
-  }
+  tugs_pull_away(m, run, kBackOffTugFraction);
 }
 
 // the human slip (failure.hpp): his orders stop for human_delay (late), then the first
@@ -308,7 +307,6 @@ Reference reference_for(const ApproachModel& m, Phase phase, const Look& k, cons
   const double d = k.d;
   double u_ref = 0.0, along = 0.0;
   const double c_across = env.current_n.dot(tr.k), c_along = env.current_n.dot(tr.t);
-  const double set_across = c_across;
   if (phase == Phase::kApproach) {
     // the speed profile up to the connection point; past it, hold the point
     u_ref = d > 0.0 ? sc.speed_by_distance(d) : 0.0;
@@ -319,7 +317,7 @@ Reference reference_for(const ApproachModel& m, Phase phase, const Look& k, cons
       // current gives that way by itself; a following one he does not chase towards the
       // FPSO), never more than kCrabSpeedCap of the connection speed, so that he can
       // connect; a larger set he takes as it comes, on the drift allowance (assumptions)
-      const double set = std::abs(set_across + leeway_across(m.vessel, env, tr));
+      const double set = std::abs(c_across + leeway_across(m.vessel, env, tr));
       const double keep_way = set / std::tan(kCrabHold) + std::min(c_along, 0.0);
       u_ref = std::max(u_ref, std::min(keep_way, kCrabSpeedCap * sc.connect_speed));
     }
@@ -330,16 +328,16 @@ Reference reference_for(const ApproachModel& m, Phase phase, const Look& k, cons
   } else {
     u_ref = -sc.depart_speed;
   }
-  // the heading asked for crabs into the set across the track (the mooring master's
-  // allowance): the hull is laid along the water's flow past it, w = u_ref t - c (and, on
-  // the approach, the leeway), from ahead when the ship outruns the current and from astern
-  // in a following current (turning across a following current would bare the whole side
-  // to it); within ±kCrabSpeedFloor of w_t = 0 the allowance fades through zero so that it
-  // is continuous
+  // the heading asked for crabs into the cross-track current (the mooring master's
+  // allowance; the leeway is left to the drift allowance, docs/physics.md §4): the hull is
+  // laid along the water's flow past it, w = u_ref t - c, from ahead when the ship outruns
+  // the current and from astern in a following current (turning across a following current
+  // would bare the whole side to it); within ±kCrabSpeedFloor of w_t = 0 the allowance
+  // fades through zero so that it is continuous
   const double w_t = u_ref - c_along;
   const double crab = std::clamp(std::abs(w_t) >= kCrabSpeedFloor
-                                     ? std::atan(-set_across / w_t)
-                                     : std::atan(-set_across / kCrabSpeedFloor) * w_t / kCrabSpeedFloor,
+                                     ? std::atan(-c_across / w_t)
+                                     : std::atan(-c_across / kCrabSpeedFloor) * w_t / kCrabSpeedFloor,
                                  -kMaxCrab, kMaxCrab);
   return {u_ref, along, crab};
 }
