@@ -264,7 +264,7 @@ bool step_ship(const ApproachModel& m, const Environment& env, const ExternalFor
   } else {
     AdaptiveCount count;
     const bool finite = step_adaptive(v, run.s, orders, env, ext.tau_start_b, ext.tau_b, h, AdaptiveTolerance{},
-                                      substep, count);
+                                      substep, count, &run.carry);
     out.evaluations += count.evaluations;
     if (!finite) return false;
   }

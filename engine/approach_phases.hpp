@@ -71,6 +71,7 @@ struct Run {
   ContactWorkspace ws_outline, ws_domain;
   GustSeries gusts;                   ///< the run's gust realisation (empty: none), made by start_run
   SlowDrift wave_groups;              ///< the run's wave-group sea (n = 0: none), made by start_run
+  AdaptiveCarry carry;                ///< the adaptive integrator's last stage, for the next step's first (vessel.hpp)
 
   // fixed at the start
   double target_heading = 0.0;        ///< the heading a weathervaning facility swings to [rad]

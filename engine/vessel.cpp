@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "engine/embedded_rk.hpp"
 #include "engine/rk4.hpp"
@@ -165,14 +166,41 @@ bool step(const Vessel& v, VesselState& s, const Orders& o, const Environment& e
   return true;
 }
 
+namespace {
+
+// equal to the bit: -0 and +0 differ (atan2 tells them apart), a NaN is never reused
+bool same_bits(double a, double b) noexcept { return std::memcmp(&a, &b, sizeof a) == 0 && a == a; }
+
+template <class V>
+bool same_bits(const V& a, const V& b) noexcept {
+  for (Eigen::Index i = 0; i < a.size(); ++i)
+    if (!same_bits(a[i], b[i])) return false;
+  return true;
+}
+
+bool same_bits(const Environment& a, const Environment& b) noexcept {
+  return same_bits(a.current_n, b.current_n) && same_bits(a.current_rate_n, b.current_rate_n) &&
+         same_bits(a.wind_speed, b.wind_speed) && same_bits(a.wind_from, b.wind_from) && same_bits(a.hs, b.hs) &&
+         same_bits(a.tp, b.tp) && same_bits(a.waves_from, b.waves_from) && same_bits(a.rho_air, b.rho_air) &&
+         same_bits(a.drift_factor, b.drift_factor);
+}
+
+}  // namespace
+
 bool step_adaptive(const Vessel& v, VesselState& s, const Orders& o, const Environment& env,
                    const Eigen::Vector3d& tau0_b, const Eigen::Vector3d& tau1_b, double h,
-                   const AdaptiveTolerance& tol, double& substep, AdaptiveCount& count) noexcept {
+                   const AdaptiveTolerance& tol, double& substep, AdaptiveCount& count,
+                   AdaptiveCarry* carry) noexcept {
   State x = s.x;
   double delta = s.rudder;
   EngineState e = s.engine;
-  State k1;
+  State k1 = State::Zero();
   bool have_k1 = false;  // first same as last: the actuation is continuous between substeps
+  if (carry && carry->valid && same_bits(carry->x, x) && same_bits(carry->a.rudder, delta) &&
+      same_bits(carry->a.rps, e.n) && same_bits(carry->tau_b, tau0_b) && same_bits(carry->env, env)) {
+    k1 = carry->k;
+    have_k1 = true;
+  }
   double t = 0.0;
   double hs = std::clamp(substep, tol.min_substep, h);
   while (t < h) {
@@ -213,6 +241,15 @@ bool step_adaptive(const Vessel& v, VesselState& s, const Orders& o, const Envir
       ++count.rejected;
       hs = std::max(tol.min_substep, hs * (finite ? std::clamp(0.9 * std::cbrt(1.0 / err), 0.2, 0.9) : 0.2));
     }
+  }
+  // the last accepted substep's k4 is f at (x, delta, n, tau1_b) before psi is wrapped
+  if (carry) {
+    carry->valid = have_k1;
+    carry->x = x;
+    carry->k = k1;
+    carry->a = {delta, e.n};
+    carry->env = env;
+    carry->tau_b = tau1_b;
   }
   x[kPsi] = wrap_pi(x[kPsi]);
   s.x = x;

@@ -153,6 +153,20 @@ struct AdaptiveCount {
   long substeps = 0, rejected = 0, evaluations = 0;
 };
 
+/// The last stage step_adaptive() evaluated, f(x, a, env, tau) = k, with what it was
+/// evaluated at. The next call starts from it (first same as last across calls) when its
+/// first stage would be evaluated at the same bits: the same state, actuation, environment
+/// and extra load, which is the case between two orders when nothing held over a step
+/// changes (no gusts or wave groups, no hawser). The reuse gives the same bits as
+/// evaluating again, so it changes no result; it saves one evaluation in four.
+struct AdaptiveCarry {
+  bool valid = false;
+  State x = State::Zero(), k = State::Zero();
+  Actuation a;
+  Environment env;
+  Eigen::Vector3d tau_b = Eigen::Vector3d::Zero();
+};
+
 /// Advances s by h [s] (the caller's step, e.g. several reference dt) with the
 /// Bogacki–Shampine 3(2) pair (embedded_rk.hpp) in substeps under tol: the actuators move
 /// at their rate limits substep by substep (linear in time within each, as step() does),
@@ -160,10 +174,12 @@ struct AdaptiveCount {
 /// start to tau1_b at its end (a tug building up its pull over a step of several seconds). substep [s] is the substep to try first
 /// and returns the controller's next one (h_new = h clamp(0.9 (1/err)^(1/3), 0.2, 4), err
 /// the largest |e_i| / atol_i). Returns false, leaving s at the last finite state, when the
-/// state does not stay finite even at tol.min_substep.
+/// state does not stay finite even at tol.min_substep. carry (nullable): the first stage
+/// is taken from it when it matches, and it is left holding the last stage evaluated.
 bool step_adaptive(const Vessel& v, VesselState& s, const Orders& o, const Environment& env,
                    const Eigen::Vector3d& tau0_b, const Eigen::Vector3d& tau1_b, double h,
-                   const AdaptiveTolerance& tol, double& substep, AdaptiveCount& count) noexcept;
+                   const AdaptiveTolerance& tol, double& substep, AdaptiveCount& count,
+                   AdaptiveCarry* carry = nullptr) noexcept;
 
 /// Shaft speed [rev/s] at which the vessel runs straight at speed [m/s] in still water
 /// (self-propulsion point), found by bisection on [0, 3 x full ahead].
