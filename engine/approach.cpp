@@ -59,7 +59,10 @@ int step_multiple(const ApproachModel& m, const FailureSpec& fail, const Look& k
                   bool tracing) {
   const ApproachScenario& sc = m.scenario;
   if (sc.integrator == Integrator::kRk4) return 1;
-  if (run.phase != Phase::kApproach || run.t_fail || out.abort_time) return 1;
+  // the approach and the hold on the hawser; after a failure or an abort, and departing,
+  // the reference's step (what happens then is what the campaign is about)
+  const bool holding = run.phase == Phase::kHold;
+  if (!(run.phase == Phase::kApproach || holding) || run.t_fail || out.abort_time) return 1;
   if (run.phase == Phase::kApproach && k.d <= sc.connect_tolerance) return 1;  // the connection zone
   // how fast any point of the tanker (and of a swinging facility) can move in the step
   const State& x = run.s.x;
@@ -96,6 +99,7 @@ int step_multiple(const ApproachModel& m, const FailureSpec& fail, const Look& k
   };
   if (fail.type != FailureType::kNone && fail.at_time) until(*fail.at_time);
   if (run.phase == Phase::kApproach && sc.abort_after > 0.0) until(sc.abort_after);
+  if (holding) until(run.hold_start + sc.hold_duration);
   until(sc.max_duration);
   if (tracing) until(run.next_trace);
   if (!(h > 0.0)) return 1;
@@ -211,12 +215,11 @@ ExternalForces tugs_and_hawser(const ApproachModel& m, const Environment& env, d
     tension = line.tension;
     out.hawser_broken = out.hawser_broken || line.broke_now;
     out.peak_hawser_tension = run.hawser.peak_tension;
-    // held over the step: the line's period with the tanker (minutes) is far above a step
-    const Eigen::Vector3d line_b = hawser_force_b(*m.hawser, run.hawser, x, m.bow_chock_b, point);
-    tau += line_b;
-    tau_start += line_b;
   }
-  return {tau, adaptive ? tau_start : tau, tension};
+  // the line's load follows the ship within the step (step_ship): held over it, a stiff
+  // line would be coupled explicitly and its peaks would grow with the step
+  const bool hawser_acts = m.hawser && run.hawser.connected && !run.hawser.broken;
+  return {tau, adaptive ? tau_start : tau, tension, hawser_acts};
 }
 
 // one trace sample every trace_interval (the trace was reserved by the caller or grows)
@@ -248,6 +251,23 @@ void sample_trace(const ApproachModel& m, const Look& k, const Environment& env,
   run.next_trace += m.scenario.trace_interval;
 }
 
+namespace {
+
+// the hawser of a run as a state load (vessel.hpp StateLoad)
+struct HawserLoad {
+  const Hawser* hawser;
+  const HawserState* state;
+  Eigen::Vector2d chock_b, point_n;
+};
+static_assert(sizeof(HawserLoad) <= AdaptiveCarry::kMaxContext, "the carry keeps the whole context");
+
+Eigen::Vector3d hawser_load_b(const void* context, const State& x) {
+  const auto& l = *static_cast<const HawserLoad*>(context);
+  return hawser_force_b(*l.hawser, *l.state, x, l.chock_b, l.point_n);
+}
+
+}  // namespace
+
 // one step of h [s] of the ship under the orders carried out (a failed engine or steering
 // gear overrides them), by the scenario's integrator (substep: the adaptive one's next
 // substep to try, vessel.hpp step_adaptive). Returns false when the state became non-finite.
@@ -258,13 +278,18 @@ bool step_ship(const ApproachModel& m, const Environment& env, const ExternalFor
   const bool engine_out = !sc.engine_available || (run.t_fail && run.engine_fails);
   const Orders orders{run.t_fail && run.rudder_fails ? run.stuck_rudder : run.ap.rudder,
                       engine_out ? 0.0 : v.engine.telegraph_rps[static_cast<std::size_t>(telegraph)]};
+  // the hawser's load at every stage, from the chock's distance to the facility's point
+  // (fixed over the step: a turret FPSO is re-placed between steps)
+  const HawserLoad line{m.hawser ? &*m.hawser : nullptr, &run.hawser, m.bow_chock_b, run.placed.hawser_point_n};
+  // (what it points to: the hawser's data, fixed, and its state, connected and whole while it acts)
+  const StateLoad load = ext.hawser_acts ? StateLoad{&hawser_load_b, &line, sizeof line} : StateLoad{};
   if (integrator == Integrator::kRk4) {
     out.evaluations += 4;
-    if (!step(v, run.s, orders, env, ext.tau_b, sc.dt)) return false;
+    if (!step(v, run.s, orders, env, ext.tau_b, sc.dt, load)) return false;
   } else {
     AdaptiveCount count;
     const bool finite = step_adaptive(v, run.s, orders, env, ext.tau_start_b, ext.tau_b, h, AdaptiveTolerance{},
-                                      substep, count, &run.carry);
+                                      substep, count, &run.carry, load);
     out.evaluations += count.evaluations;
     if (!finite) return false;
   }

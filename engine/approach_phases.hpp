@@ -128,9 +128,10 @@ void start_run(const ApproachModel& m, const ApproachCase& c, Run& run, Outcome&
 
 /// tugs and hawser act on the ship through tau_ext
 struct ExternalForces {
-  Eigen::Vector3d tau_b;        ///< over the step: the tugs at its end, the hawser at its start [N, N, N m], b
+  Eigen::Vector3d tau_b;        ///< over the step: the tugs at its end [N, N, N m], b
   Eigen::Vector3d tau_start_b;  ///< the same with the tugs at the step's start (the adaptive step goes linearly between)
-  double hawser_tension;        ///< [N]
+  double hawser_tension;        ///< at the step's start [N]
+  bool hawser_acts;             ///< the hawser is fast and whole: its load is the ship's state load over the step
 };
 
 /// advances the tugs over h [s] (a step of `multiple` reference steps) and updates the

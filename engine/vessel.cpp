@@ -143,7 +143,7 @@ State derivative(const Vessel& v, const State& x, const Actuation& a, const Envi
 }
 
 bool step(const Vessel& v, VesselState& s, const Orders& o, const Environment& env,
-          const Eigen::Vector3d& tau_ext_b, double dt) noexcept {
+          const Eigen::Vector3d& tau_ext_b, double dt, const StateLoad& load) noexcept {
   // actuators move first, at their rate limits; inside the step they are linear in time
   const double delta0 = s.rudder;
   const double delta1 = advance_rudder(v.rudder, delta0, o.rudder, dt);
@@ -154,6 +154,8 @@ bool step(const Vessel& v, VesselState& s, const Orders& o, const Environment& e
   const auto f = [&](double t, const State& x) {
     const double k = t / dt;
     const Actuation a{delta0 + k * (delta1 - delta0), n0 + k * (n1 - n0)};
+    // (without a state load the same bits as before it existed: tau + 0 would turn -0 to +0)
+    if (load) return derivative(v, x, a, env, Eigen::Vector3d(tau_ext_b + load.load_b(load.context, x)));
     return derivative(v, x, a, env, tau_ext_b);
   };
   State next = rk4_step(f, 0.0, s.x, dt);
@@ -190,14 +192,24 @@ bool same_bits(const Environment& a, const Environment& b) noexcept {
 bool step_adaptive(const Vessel& v, VesselState& s, const Orders& o, const Environment& env,
                    const Eigen::Vector3d& tau0_b, const Eigen::Vector3d& tau1_b, double h,
                    const AdaptiveTolerance& tol, double& substep, AdaptiveCount& count,
-                   AdaptiveCarry* carry) noexcept {
+                   AdaptiveCarry* carry, const StateLoad& load) noexcept {
+  // a state load is carried over only when its context's bytes can be compared
+  if (load && carry && !(load.context_size > 0 && load.context_size <= AdaptiveCarry::kMaxContext)) {
+    carry->valid = false;
+    carry = nullptr;
+  }
+  const auto same_load = [&](const AdaptiveCarry& c) {
+    if (c.load_b != load.load_b) return false;
+    return !load || std::memcmp(c.load_context.data(), load.context, load.context_size) == 0;
+  };
   State x = s.x;
   double delta = s.rudder;
   EngineState e = s.engine;
   State k1 = State::Zero();
   bool have_k1 = false;  // first same as last: the actuation is continuous between substeps
   if (carry && carry->valid && same_bits(carry->x, x) && same_bits(carry->a.rudder, delta) &&
-      same_bits(carry->a.rps, e.n) && same_bits(carry->tau_b, tau0_b) && same_bits(carry->env, env)) {
+      same_bits(carry->a.rps, e.n) && same_bits(carry->tau_b, tau0_b) && same_bits(carry->env, env) &&
+      same_load(*carry)) {
     k1 = carry->k;
     have_k1 = true;
   }
@@ -215,7 +227,9 @@ bool step_adaptive(const Vessel& v, VesselState& s, const Orders& o, const Envir
       const double k = tau / span;
       const Actuation a{delta0 + k * (delta1 - delta0), n0 + k * (n1 - n0)};
       const double along = (start + tau) / h;  // of the whole step, for the extra load
-      return derivative(v, y, a, env, Eigen::Vector3d(tau0_b + along * (tau1_b - tau0_b)));
+      const Eigen::Vector3d extra_b(tau0_b + along * (tau1_b - tau0_b));
+      if (load) return derivative(v, y, a, env, Eigen::Vector3d(extra_b + load.load_b(load.context, y)));
+      return derivative(v, y, a, env, extra_b);
     };
     if (!have_k1) {
       k1 = f(0.0, x);
@@ -250,6 +264,8 @@ bool step_adaptive(const Vessel& v, VesselState& s, const Orders& o, const Envir
     carry->a = {delta, e.n};
     carry->env = env;
     carry->tau_b = tau1_b;
+    carry->load_b = load.load_b;
+    if (load) std::memcpy(carry->load_context.data(), load.context, load.context_size);
   }
   x[kPsi] = wrap_pi(x[kPsi]);
   s.x = x;

@@ -14,6 +14,8 @@
 // forward of it). State layout [x_n, y_n, psi, u, v, r]: [m, m, rad, m/s, m/s, rad/s],
 // velocities over ground in b. SI throughout.
 #pragma once
+#include <array>
+#include <cstddef>
 #include <Eigen/Core>
 #include <Eigen/LU>
 
@@ -132,11 +134,26 @@ struct Orders {
   double rps = 0.0;     ///< ordered shaft speed [rev/s]
 };
 
+/// An extra load that depends on the state, evaluated at every stage of a step: the
+/// hawser, whose tension follows the chock's distance. Held over a step instead, a stiff
+/// line is coupled explicitly, which feeds energy into it: on calm.toml's hold the peak
+/// tension was 606 kN at dt 0.5 s and 757 kN at 0.1 s (2026-12-24). load_b(context, x)
+/// [N, N, N m] in b; none when load_b is null. context_size: the bytes of *context that,
+/// with load_b, decide the load (what the context points to must not change while they
+/// are the same); 0 or more than AdaptiveCarry keeps: the load is never carried over.
+struct StateLoad {
+  Eigen::Vector3d (*load_b)(const void* context, const State& x) = nullptr;
+  const void* context = nullptr;
+  std::size_t context_size = 0;
+  explicit operator bool() const noexcept { return load_b != nullptr; }
+};
+
 /// Advances s by dt [s]: actuators move at their rate limits (linear in time within the
-/// step), then one RK4 step of the rigid-body state. Returns false, leaving s at the
-/// last finite state, when the new state is not finite (the run is then `diverged`).
+/// step), then one RK4 step of the rigid-body state under tau_ext_b plus the state load.
+/// Returns false, leaving s at the last finite state, when the new state is not finite
+/// (the run is then `diverged`).
 bool step(const Vessel& v, VesselState& s, const Orders& o, const Environment& env,
-          const Eigen::Vector3d& tau_ext_b, double dt) noexcept;
+          const Eigen::Vector3d& tau_ext_b, double dt, const StateLoad& load = {}) noexcept;
 
 /// The local error tolerance of step_adaptive(), per state component: a substep is kept
 /// when |e_i| <= atol_i for every i (absolute: the positions are coordinates in n, whose
@@ -160,11 +177,14 @@ struct AdaptiveCount {
 /// changes (no gusts or wave groups, no hawser). The reuse gives the same bits as
 /// evaluating again, so it changes no result; it saves one evaluation in four.
 struct AdaptiveCarry {
+  static constexpr std::size_t kMaxContext = 64;  ///< [bytes] of a state load's context kept
   bool valid = false;
   State x = State::Zero(), k = State::Zero();
   Actuation a;
   Environment env;
   Eigen::Vector3d tau_b = Eigen::Vector3d::Zero();
+  Eigen::Vector3d (*load_b)(const void*, const State&) = nullptr;  ///< the state load it included, or none
+  std::array<unsigned char, kMaxContext> load_context{};           ///< ... and its context's bytes
 };
 
 /// Advances s by h [s] (the caller's step, e.g. several reference dt) with the
@@ -175,11 +195,12 @@ struct AdaptiveCarry {
 /// and returns the controller's next one (h_new = h clamp(0.9 (1/err)^(1/3), 0.2, 4), err
 /// the largest |e_i| / atol_i). Returns false, leaving s at the last finite state, when the
 /// state does not stay finite even at tol.min_substep. carry (nullable): the first stage
-/// is taken from it when it matches, and it is left holding the last stage evaluated.
+/// is taken from it when it matches, and it is left holding the last stage evaluated
+/// (with a state load, only when its context's bytes are the same). load: as step().
 bool step_adaptive(const Vessel& v, VesselState& s, const Orders& o, const Environment& env,
                    const Eigen::Vector3d& tau0_b, const Eigen::Vector3d& tau1_b, double h,
                    const AdaptiveTolerance& tol, double& substep, AdaptiveCount& count,
-                   AdaptiveCarry* carry = nullptr) noexcept;
+                   AdaptiveCarry* carry = nullptr, const StateLoad& load = {}) noexcept;
 
 /// Shaft speed [rev/s] at which the vessel runs straight at speed [m/s] in still water
 /// (self-propulsion point), found by bisection on [0, 3 x full ahead].
