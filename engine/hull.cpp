@@ -17,6 +17,23 @@ Eigen::Vector3d inertia_coupling(const HullScale& s, double u, double v, double 
           -s.x_g * s.mass * u * r};
 }
 
+// ∫_p^q x^n (v + r x)² dx for n = 0, 1, 2, expanded in powers of x: v² P_n + 2 v r P_{n+1}
+// + r² P_{n+2} with P_k = (q^{k+1} - p^{k+1}) / (k + 1). No division by r, so r -> 0 needs
+// no series: the terms in r vanish with it; on the whole hull (p = -q) the odd P_k are
+// exactly 0 and the even ones have no cancellation.
+SquareMoments square_moments(double v, double r, double p, double q) noexcept {
+  double P[5];
+  double pk = p, qk = q;
+  for (int k = 0; k < 5; ++k) {
+    P[k] = (qk - pk) / (k + 1);
+    pk *= p;
+    qk *= q;
+  }
+  const double vv = v * v, vr2 = 2.0 * v * r, rr = r * r;
+  return {vv * P[0] + vr2 * P[1] + rr * P[2], vv * P[1] + vr2 * P[2] + rr * P[3],
+          vv * P[2] + vr2 * P[3] + rr * P[4]};
+}
+
 }  // namespace
 
 Eigen::Vector3d mmg_hull_force(const MmgHull& c, const HullScale& s, double u, double v,
@@ -67,27 +84,35 @@ Eigen::Vector3d crossflow_hull_force(const CrossFlowHull& c, const HullScale& s,
   const double astern = u < 0.0 ? c.astern_factor : 1.0;
   const double X = -0.5 * s.rho * s.length * s.draught * c.R0 * astern * std::abs(u) * u;
 
-  // sway and yaw: strip-theory cross-flow drag, midpoint rule over kStrips strips
-  // (20 strips as MSS crossFlowDrag.m; the integrand is smooth except where v + x r = 0)
-  constexpr int kStrips = 20;
-  const double dx = s.length / kStrips;
-  double Y = 0.0, N = 0.0;
-  // local draught of the trimmed hull relative to the mean, T(x)/d = 1 - (trim/d) x/L
+  // sway and yaw: strip-theory cross-flow drag, the strip integral taken exactly
+  // (cross_flow_moments); T(x)/d = 1 - (trim/d) x/L is the local draught of the trimmed
+  // hull relative to the mean, so Y ∝ ∫ (1 - a x) g and N ∝ ∫ x (1 - a x) g
   const double trim_slope = s.trim / (s.draught * s.length);
-  for (int i = 0; i < kStrips; ++i) {
-    const double x = -0.5 * s.length + (i + 0.5) * dx;
-    const double w = v + x * r;
-    const double f = (1.0 - trim_slope * x) * std::abs(w) * w;
-    Y += f;
-    N += x * f;
-  }
-  const double k = -0.5 * s.rho * s.draught * c.cd_lateral * dx;
-  Y *= k;
-  N *= k;
+  const SquareMoments m = cross_flow_moments(v, r, 0.5 * s.length);
+  const double k = -0.5 * s.rho * s.draught * c.cd_lateral;
+  const double Y = k * (m.m0 - trim_slope * m.m1);
+  double N = k * (m.m1 - trim_slope * m.m2);
 
   // Munk moment of ideal flow (Newman 1977 §4.13): turns the hull broadside to the flow
   N -= (s.m_y - s.m_x) * u * v;
   return Eigen::Vector3d(X, Y, N) + inertia_coupling(s, u, v, r);
+}
+
+SquareMoments cross_flow_moments(double v, double r, double half_length) noexcept {
+  const double h = half_length;
+  // w = v + x r keeps the sign of v over the hull unless its root x0 = -v/r lies inside
+  // (|v| < |r| h, which needs r != 0): there |w| w = sign(r) w² changes sign, and each side
+  // is integrated on its own, so the kink is taken exactly too
+  if (std::abs(v) >= std::abs(r) * h) {
+    const SquareMoments all = square_moments(v, r, -h, h);
+    const double sign = v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0);
+    return {sign * all.m0, sign * all.m1, sign * all.m2};
+  }
+  const double x0 = -v / r;
+  const SquareMoments aft = square_moments(v, r, -h, x0);
+  const SquareMoments fwd = square_moments(v, r, x0, h);
+  const double sign = r > 0.0 ? 1.0 : -1.0;  // the sign of w forward of the root
+  return {sign * (fwd.m0 - aft.m0), sign * (fwd.m1 - aft.m1), sign * (fwd.m2 - aft.m2)};
 }
 
 RelativeFlow relative_flow(double u, double v, double r) noexcept {

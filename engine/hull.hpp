@@ -14,10 +14,15 @@
 //    (moment), u' = (u - U0)/U. Coriolis terms are absorbed in the coefficients, and so is
 //    the rudder (delta terms) and the propeller at its nominal rate.
 //  * Low speed / any drift: strip-theory cross-flow drag
-//      Y = -½ρ C_D Σ T(x) |v + x r| (v + x r) Δx,   N = -½ρ C_D Σ T(x) x |v + x r| (v + x r) Δx
-//    with the local draught of a trimmed hull T(x) = d - trim x / L (x forward of midship,
-//    trim by the stern positive; T = d on even keel; C_D is kept at its mean-draught value)
-//    (Fossen 2021 §6.7, MSS `crossFlowDrag.m`; C_D from Hoerner's 2-D curve vs B/2T as
+//      Y = -½ρ C_D ∫ T(x) |v + x r| (v + x r) dx,   N = -½ρ C_D ∫ T(x) x |v + x r| (v + x r) dx
+//    over x in [-L/2, L/2], with the local draught of a trimmed hull T(x) = d - trim x / L
+//    (x forward of midship, trim by the stern positive; T = d on even keel; C_D is kept at
+//    its mean-draught value) (the cross-flow principle: Faltinsen 2005, Hydrodynamics of
+//    High-Speed Marine Vehicles, on manoeuvring; Hooft 1994, "The cross-flow drag on a
+//    manoeuvring ship", Ocean Eng 21(3); Fossen 2021 §6.7,
+//    MSS `crossFlowDrag.m`, which sums 20 strips). The integral is taken exactly here
+//    (cross_flow_moments: the integrand is a quadratic in x on each side of the root of
+//    v + x r), not by strips; C_D from Hoerner's 2-D curve vs B/2T as
 //    digitised by Leite, Aranha, Umeda & de Conti 1998, Appl Ocean Res 20), a surge
 //    resistance X = -½ρ L d R'_0 |u| u, and the Munk moment -(m_y - m_x) u v of ideal
 //    flow (Newman 1977, Marine Hydrodynamics §4.13), which the MMG N'_v already contains.
@@ -105,6 +110,18 @@ Eigen::Vector3d mmg_hull_force(const MmgHull& c, const HullScale& s, double u, d
 /// starboard). Precondition: U = hypot(u, v) >= kMinSpeed.
 Eigen::Vector3d abkowitz_hull_force(const AbkowitzHull& c, const HullScale& s, double u,
                                     double v, double r, double delta) noexcept;
+
+/// Exact moments of g(x) = |v + x r| (v + x r) over the hull, x in [-h, h]:
+/// m_n = ∫ x^n g(x) dx for n = 0, 1, 2 [m^{3+n}/s²]. The cross-flow drag is
+/// Y = -½ρ d C_D (m0 - a m1), N = -½ρ d C_D (m1 - a m2) with a = trim / (d L).
+struct SquareMoments {
+  double m0 = 0.0, m1 = 0.0, m2 = 0.0;
+};
+
+/// The moments of g in closed form: g = ±(v + x r)², a polynomial, on each side of the root
+/// x0 = -v/r when it lies inside the hull; one piece otherwise (and at r = 0, where no
+/// division by r is made, so that r -> 0 has no cancellation). half_length h = L/2 > 0.
+SquareMoments cross_flow_moments(double v, double r, double half_length) noexcept;
 
 /// Cross-flow force plus the same inertia coupling as mmg_hull_force, valid at all angles
 /// and at rest; zero when u = v = r = 0.

@@ -18,7 +18,7 @@ namespace offrisk::risk {
 
 /// The version of the engine's models that keys carry: bump it whenever a change to the
 /// physics can change an Outcome, so that stored results of the old models are not reused.
-constexpr const char* kEngineModelVersion = "offrisk-engine/8";
+constexpr const char* kEngineModelVersion = "offrisk-engine/9";
 
 /// One environment cell: one sector of each component and the product of their
 /// probabilities (uncorrelated components, docs/store.md §2); or, for a campaign in the

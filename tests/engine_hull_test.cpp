@@ -72,12 +72,80 @@ TEST_SUITE("engine/hull") {
     // T(x) = d - trim x/L is linear with mean d: the same area, so the same drag
     CHECK(trimmed.y() == doctest::Approx(even.y()).epsilon(1e-12));
     // the deeper stern takes more of it: the stern is pushed back, the bow turns to
-    // starboard, N = ½ρ C_D v² trim L²/12, times (1 - 1/n²) for the midpoint rule of the
-    // n = 20 strips (its error for the integral of x² is exactly L³/(12 n²))
-    const double expected = 0.5 * v.rho * v.crossflow.cd_lateral * vv * vv * v.trim * v.length * v.length /
-                            12.0 * (1.0 - 1.0 / 400.0);
+    // starboard, N = ½ρ C_D v² trim L²/12 (the strip integral is exact, hull.hpp)
+    const double expected = 0.5 * v.rho * v.crossflow.cd_lateral * vv * vv * v.trim * v.length * v.length / 12.0;
     CHECK(trimmed.z() > 0.0);
     CHECK(trimmed.z() == doctest::Approx(expected).epsilon(1e-9));
+  }
+
+  TEST_CASE("the cross-flow strip integral is exact: a fine quadrature agrees, the old 20 strips nearly") {
+    // Y and N of crossflow_hull_force at u = 0 are the strip integral alone (no Munk moment,
+    // no inertia coupling in sway and yaw)
+    Vessel v = bundled_vessel("kvlcc2");
+    const double L = v.length, h = 0.5 * L;
+    const auto midpoint = [&](int strips, double vv, double r, double a) {
+      const double dx = L / strips;
+      double Y = 0.0, N = 0.0;
+      for (int i = 0; i < strips; ++i) {
+        const double x = -h + (i + 0.5) * dx;
+        const double w = vv + x * r;
+        const double f = (1.0 - a * x) * std::abs(w) * w;
+        Y += f * dx;
+        N += x * f * dx;
+      }
+      const double k = -0.5 * v.rho * v.draught * v.crossflow.cd_lateral;
+      return Eigen::Vector2d(k * Y, k * N);
+    };
+    struct Flow {
+      double v, r, trim;
+      const char* what;
+    };
+    const Flow flows[] = {
+        {0.5, 0.0, 0.0, "r = 0, pure drift"},
+        {-0.3, 0.0, 4.0, "r = 0, trimmed"},
+        {0.0, 0.002, 0.0, "v = 0, pure rotation (root at midship)"},
+        {0.0, -0.003, 3.0, "v = 0, trimmed"},
+        {0.2, 0.001, 0.0, "root outside (|v| > |r| L/2)"},
+        {-0.4, 0.0015, -2.0, "root outside, trimmed by the head"},
+        {0.1, 0.002, 0.0, "root inside, aft of midship"},
+        {-0.12, -0.004, 4.0, "root inside, trimmed"},
+        {0.05, -0.0006, 2.0, "root inside, forward of midship"},
+        {0.3, 1e-12, 4.0, "r tiny against v"},
+        {1e-12, 0.001, 4.0, "v tiny against r"},
+    };
+    for (const Flow& f : flows) {
+      CAPTURE(f.what);
+      v.trim = f.trim;
+      finalize_vessel(v);
+      const double a = f.trim / (v.draught * L);
+      const Eigen::Vector3d exact = crossflow_hull_force(v.crossflow, v.scale, 0.0, f.v, f.r);
+      // the scale of the forces: the drag of the largest cross-flow speed along the whole hull
+      const double w_max = std::abs(f.v) + std::abs(f.r) * h;
+      const double y_scale = 0.5 * v.rho * v.draught * v.crossflow.cd_lateral * w_max * w_max * L;
+      const double n_scale = y_scale * h;
+      // 100 000 strips: the midpoint rule's error is O(Δx²) ~ 1e-10 of the scale (the kink
+      // at the root, where g'' jumps, adds O(Δx³)); tolerance relative 1e-9 of the scale
+      const Eigen::Vector2d fine = midpoint(100000, f.v, f.r, a);
+      CHECK(std::abs(exact.y() - fine.x()) <= 1e-9 * y_scale);
+      CHECK(std::abs(exact.z() - fine.y()) <= 1e-9 * n_scale);
+      // the 20 strips of MSS crossFlowDrag.m used before: within 1 % of the scale (their
+      // error for ∫x² is (Δx/L)² = 1/400 of it; the root's kink adds a little more)
+      const Eigen::Vector2d old = midpoint(20, f.v, f.r, a);
+      CHECK(std::abs(exact.y() - old.x()) <= 1e-2 * y_scale);
+      CHECK(std::abs(exact.z() - old.y()) <= 1e-2 * n_scale);
+    }
+    // the moments alone at r = 0 and at v = 0, by hand: m0 = 2h v|v|, m2 = 2h³/3 v|v|;
+    // pure rotation: m1 = r|r| h⁴/2, m0 = m2 = 0
+    const SquareMoments drift = cross_flow_moments(-0.5, 0.0, h);
+    CHECK(drift.m0 == doctest::Approx(-0.25 * 2.0 * h).epsilon(1e-14));
+    CHECK(drift.m1 == 0.0);
+    CHECK(drift.m2 == doctest::Approx(-0.25 * 2.0 * h * h * h / 3.0).epsilon(1e-14));
+    const SquareMoments spin = cross_flow_moments(0.0, 0.002, h);
+    const double rr = 0.002 * 0.002;
+    CHECK(std::abs(spin.m0) <= 1e-14 * rr * h * h * h);
+    CHECK(spin.m1 == doctest::Approx(rr * h * h * h * h / 2.0).epsilon(1e-13));
+    CHECK(std::abs(spin.m2) <= 1e-14 * rr * h * h * h * h * h);
+    CHECK(cross_flow_moments(0.0, 0.0, h).m0 == 0.0);
   }
 
   TEST_CASE("small drift at service speed gives the MMG result unchanged") {
