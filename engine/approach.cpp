@@ -188,8 +188,9 @@ ExternalForces tugs_and_hawser(const ApproachModel& m, const Environment& env, d
   const State& x = run.s.x;
   Eigen::Vector3d tau = Eigen::Vector3d::Zero(), tau_start = Eigen::Vector3d::Zero();
   const bool adaptive = m.scenario.integrator != Integrator::kRk4;
-  const double stw = std::hypot(x[kU] - (std::cos(x[kPsi]) * env.current_n.x() + std::sin(x[kPsi]) * env.current_n.y()),
-                                x[kV] - (-std::sin(x[kPsi]) * env.current_n.x() + std::cos(x[kPsi]) * env.current_n.y()));
+  const double c = std::cos(x[kPsi]), sn = std::sin(x[kPsi]);  // once: one sincos, not two of each
+  const double stw = std::hypot(x[kU] - (c * env.current_n.x() + sn * env.current_n.y()),
+                                x[kV] - (-sn * env.current_n.x() + c * env.current_n.y()));
   for (int i = 0; i < run.n_tugs; ++i) {
     const auto k = static_cast<std::size_t>(i);
     TugOrder order = run.tugs_made_fast ? run.ap.tug[k] : TugOrder{};

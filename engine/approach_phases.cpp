@@ -31,8 +31,11 @@ constexpr double kBackOffTugFraction = 0.5; // [-]
 // (assumption, no source: where the bundled speed profile is already below 0.8 kn)
 constexpr double kCrashStopRange = 300.0;   // [m]
 
-Eigen::Vector2d bow_of(const ApproachModel& m, const State& x) {
-  return Eigen::Vector2d(x[kX], x[kY]) + rotate_by(x[kPsi], m.bow_chock_b);
+// the bow chock in n, with c, s = cos and sin of x's heading given: rotate_by's expression,
+// so the same bit for bit, for look_at, which needs them for u_track too
+Eigen::Vector2d bow_of(const ApproachModel& m, const State& x, double c, double s) {
+  const Eigen::Vector2d& p = m.bow_chock_b;
+  return Eigen::Vector2d(x[kX], x[kY]) + Eigen::Vector2d(c * p.x() - s * p.y(), s * p.x() + c * p.y());
 }
 
 // the leeway the wind and the waves give the tanker lying at the track heading: the speed
@@ -42,7 +45,8 @@ Eigen::Vector2d bow_of(const ApproachModel& m, const State& x) {
 // track [m/s]. The mooring master's internal model (docs/physics.md §4): he knows how far
 // the wind sets a ballast tanker, he does not measure it. Pure, no allocation.
 double leeway_across(const Vessel& v, const Environment& env, const Track& tr) noexcept {
-  const double psi = tr.heading, c = std::cos(psi), s = std::sin(psi);
+  // tr.t is (cos, sin) of the track's heading (track_in_n): no sincos of it every step
+  const double psi = tr.heading, c = tr.t.x(), s = tr.t.y();
   double y = 0.0;
   if (env.wind_speed > 0.0) {
     const double wn = -env.wind_speed * std::cos(env.wind_from), we = -env.wind_speed * std::sin(env.wind_from);
@@ -270,13 +274,13 @@ Look look_at(const ApproachModel& m, const Run& run) noexcept {
   const State& x = run.s.x;
   const Track& tr = run.tr;
   Look k;
-  k.bow = bow_of(m, x);
+  const double c = std::cos(x[kPsi]), s = std::sin(x[kPsi]);  // once, for the bow and u_track
+  k.bow = bow_of(m, x, c, s);
   k.d = (tr.point - k.bow).dot(tr.t);
   k.across = (k.bow - tr.point).dot(tr.k);
   k.speed_over_ground = std::hypot(x[kU], x[kV]);
-  const double ct = std::cos(tr.heading), st = std::sin(tr.heading);
-  k.u_track = ct * (x[kU] * std::cos(x[kPsi]) - x[kV] * std::sin(x[kPsi])) +
-              st * (x[kU] * std::sin(x[kPsi]) + x[kV] * std::cos(x[kPsi]));
+  const double ct = tr.t.x(), st = tr.t.y();  // cos and sin of tr.heading (track_in_n)
+  k.u_track = ct * (x[kU] * c - x[kV] * s) + st * (x[kU] * s + x[kV] * c);
   return k;
 }
 
