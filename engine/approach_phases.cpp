@@ -139,12 +139,15 @@ void call_off(const ApproachModel& m, const Look& k, Run& run, Outcome& out) noe
 // stretched beyond what the pick-up winch heaves in
 void connect_when_ready(const ApproachModel& m, const Look& k, Run& run, Outcome& out) noexcept {
   const ApproachScenario& sc = m.scenario;
-  // the crew heave the hawser in with the pick-up winch: slack, or only a little stretched
-  const bool heaved_in =
-      !m.hawser || hawser_tension(*m.hawser, chock_distance(run.s.x, m.bow_chock_b, run.placed.hawser_point_n)) <=
-                       sc.connect_max_tension;
+  // the crew heave the hawser in with the pick-up winch: slack, or only a little stretched.
+  // Asked last, and so only with the bow at the point: the tension is a table look-up and
+  // the chock distance a sincos, every step of the approach otherwise (pure: no result changes)
+  const auto heaved_in = [&] {
+    return !m.hawser || hawser_tension(*m.hawser, chock_distance(run.s.x, m.bow_chock_b, run.placed.hawser_point_n)) <=
+                            sc.connect_max_tension;
+  };
   if (run.phase == Phase::kApproach && (k.bow - run.tr.point).norm() <= sc.connect_tolerance &&
-      k.speed_over_ground <= sc.connect_speed && heaved_in) {
+      k.speed_over_ground <= sc.connect_speed && heaved_in()) {
     run.phase = Phase::kHold;
     run.hawser.connected = m.hawser.has_value();
     run.hold_start = run.s.time;
