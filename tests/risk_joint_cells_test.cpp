@@ -32,7 +32,8 @@ bool contains(const std::string& s, const std::string& part) { return s.find(par
 TEST_SUITE("risk/joint cells") {
   TEST_CASE("the default campaign's case keys are those the sector-only matrix gave") {
     // taken with the sector-only matrix (main before [[climate.cell]] existed; re-taken for
-    // each engine model from offrisk-engine/4 to /8, for the campaign's move to
+    // each engine model from offrisk-engine/4 to /9 (/9: the exact cross-flow integral,
+    // issue 16; the keys moved with the version alone, no input changed), for the campaign's move to
     // west_africa_sectors.toml and for the bundled files' comments pointing at docs/ instead
     // of the design notes, and for the stern tug file's [towline], since every key hashes
     // the engine model and the input files' text): 3240 keys, the first and last, and FNV-1a over all their texts in matrix order. A change here without a new
@@ -42,9 +43,9 @@ TEST_SUITE("risk/joint cells") {
     std::uint64_t h = risk::kFnvOffset;
     for (const risk::RunCase& rc : m.cases) h = risk::fnv1a(h, risk::key_text(rc.key));
     REQUIRE(m.cases.size() == 3240);
-    CHECK(risk::key_text(m.cases.front().key) == "3b52657e48a63a78");
-    CHECK(risk::key_text(m.cases.back().key) == "c996fbdc95b5ae8c");
-    CHECK(risk::key_text(h) == "215aa229e12349a4");
+    CHECK(risk::key_text(m.cases.front().key) == "0c25f89a7978aa9b");
+    CHECK(risk::key_text(m.cases.back().key) == "710e3b16cd48442b");
+    CHECK(risk::key_text(h) == "aa1fb644d7235f51");
   }
 
   TEST_CASE("a campaign of joint cells has one environment cell per entry with its own probability") {
