@@ -49,6 +49,12 @@ double wrap_pi(double angle) noexcept {
   // most angles are in range already: std::remainder would return them unchanged (n = 0
   // for |angle| <= π, exactly), so the answer is the same bit for bit, without its cost
   if (angle > -kPi && angle <= kPi) return angle;
+  // most of the rest are one turn out (a heading plus a turn, a stern tug's π plus a yaw):
+  // for π < |angle| < 2π std::remainder's n is ±1 without a tie, except at angle = -π, whose
+  // tie gives π below as angle + 2π does, and angle ∓ 2π is exact (Sterbenz's lemma), so
+  // this is its answer bit for bit too (±2π themselves keep the sign of zero it gives)
+  if (angle > kPi && angle < 2.0 * kPi) return angle - 2.0 * kPi;
+  if (angle <= -kPi && angle > -2.0 * kPi) return angle + 2.0 * kPi;
   const double a = std::remainder(angle, 2.0 * kPi);  // in [−π, π]
   return a <= -kPi ? a + 2.0 * kPi : a;
 }

@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "engine/geometry.hpp"
 #include "engine/units.hpp"
@@ -123,6 +124,34 @@ TEST_SUITE("engine/geometry") {
     CHECK(wrap_pi(-kPi) == doctest::Approx(kPi));
     CHECK(wrap_pi(3.0 * kPi + 0.1) == doctest::Approx(-kPi + 0.1));
     CHECK(wrap_pi(-0.2) == doctest::Approx(-0.2));
+  }
+
+  TEST_CASE("wrap_pi's one-turn shortcut gives std::remainder's answer bit for bit") {
+    // the definition the shortcut stands in for (geometry.cpp): remainder, -π taken to π
+    const auto by_remainder = [](double a) {
+      const double w = std::remainder(a, 2.0 * kPi);
+      return w <= -kPi ? w + 2.0 * kPi : w;
+    };
+    const auto same_bits = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+    // the edges (±π, ±2π and their neighbours, where ties and the sign of zero live) and a
+    // sweep over ±7 rad
+    int differ = 0, tried = 0;
+    const auto check = [&](double a) {
+      ++tried;
+      if (!same_bits(wrap_pi(a), by_remainder(a))) ++differ;
+    };
+    for (const double edge : {kPi, -kPi, 2.0 * kPi, -2.0 * kPi}) {
+      double up = edge, down = edge;
+      for (int i = 0; i < 64; ++i) {
+        check(up);
+        check(down);
+        up = std::nextafter(up, 10.0);
+        down = std::nextafter(down, -10.0);
+      }
+    }
+    for (int i = -70000; i <= 70000; ++i) check(i * 1e-4 + 1e-9 * (i % 7));
+    CHECK(tried == 4 * 128 + 140001);
+    CHECK(differ == 0);
   }
 
   TEST_CASE("directions wrap to 0 up to 360 degrees as a compass reads them, never to minus zero") {
