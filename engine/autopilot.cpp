@@ -57,9 +57,10 @@ RelativeFlow flow_of(const State& x, const Environment& env) {
 }
 
 // The stern tugs that keep the speed by their pull astern: on a towline on the centreline.
-// A tug on a quarter chock (an escort on the port quarter) stands by on its line for the
-// heading: a steady pull astern from off the centreline would yaw the ship, and the lateral
-// pull that cancels it would set the ship sideways (no actuator forward to hold the bow).
+// A tug on a quarter chock (an escort on the port quarter) does not keep the speed: a
+// steady pull astern from off the centreline would yaw the ship, and the lateral pull that
+// cancels it would set the ship sideways (no actuator forward to hold the bow). It shares
+// the yaw work (order_tugs), or stands by with quarter_tug_standby.
 bool holds_back(const Tug& t) {
   return on_towline(t.attachment) && std::abs(t.attach_b.y()) < kOnCentreline;
 }
@@ -85,10 +86,15 @@ struct Bridge {
   double engine_x(int step) const { return x_prop(telegraph_rps_at(*v, step)) - locked; }
 };
 
+// What the tugs' orders leave to the rudder and the engine.
+struct TugShare {
+  double delivered_n = 0.0;     // yaw moment the tugs deliver now (what the rudder need not give) [N m]
+  double lateral_astern = 0.0;  // pull astern their lateral orders need within the towlines' sector [N]
+};
+
 // The tugs' share: surge pull of the stern tugs and the slow yaw moment, as orders.
-// Returns the yaw moment the tugs deliver now (what the rudder need not give) [N m].
-double order_tugs(const AutopilotParams& p, const AutopilotInput& in, const Bridge& b, double speed_water,
-                  double surge_demand, AutopilotState& s) {
+TugShare order_tugs(const AutopilotParams& p, const AutopilotInput& in, const Bridge& b, double speed_water,
+                    double surge_demand, AutopilotState& s) {
   const int n = in.tugs_fast ? std::min(in.n_tugs, kMaxTugs) : 0;
   const auto usable = [&](int i) {
     return !in.tug_states || !in.tug_states[i].failed;
@@ -98,19 +104,30 @@ double order_tugs(const AutopilotParams& p, const AutopilotInput& in, const Brid
   for (int i = 0; i < n; ++i) {
     if (usable(i) && holds_back(in.tugs[i])) aft_bp += in.tugs[i].bollard_pull;
   }
-  // the yaw moment is the holding-back tugs' work; a tug on a quarter line stands by, and
-  // takes it over when they fail (or when there are none)
+  // the yaw moment is shared by every tug on a line (item 4); with quarter_tug_standby a tug
+  // on a quarter line stands by instead, and takes it over when the holding-back tugs fail
+  // (or when there are none)
   const auto steers = [&](const Tug& t) {
-    return t.attachment != TugAttachment::kAlongside && (aft_bp <= 0.0 || holds_back(t) || !on_towline(t.attachment));
+    return t.attachment != TugAttachment::kAlongside &&
+           (!p.quarter_tug_standby || aft_bp <= 0.0 || holds_back(t) || !on_towline(t.attachment));
   };
   double lateral_weight = 0.0;
   for (int i = 0; i < n; ++i) {
     if (usable(i) && steers(in.tugs[i])) lateral_weight += in.tugs[i].bollard_pull * std::abs(in.tugs[i].attach_b.x());
   }
   // the tug follows the LQ's surge demand as it is (it is the speed loop's actuator); the
-  // engine decisions use the filtered one (engine_want)
-  const double pull_needed = b.engine_x(s.telegraph) - surge_demand;
-  double delivered_n = 0.0;
+  // engine decisions use the filtered one (engine_want). A quarter tug's pull astern (the
+  // price of its lateral pull within its sector) is speed the stern tugs need not take off:
+  // what it delivers now is counted, as the rudder counts what the tugs deliver
+  double quarter_astern = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const Tug& t = in.tugs[i];
+    if (!usable(i) || !in.tug_states || holds_back(t) || !on_towline(t.attachment) || !steers(t)) continue;
+    if (in.tug_states[i].reposition_left <= 0.0) quarter_astern += std::max(-tug_force_b(t, in.tug_states[i]).x(), 0.0);
+  }
+  const double pull_needed = b.engine_x(s.telegraph) - surge_demand - quarter_astern;
+  TugShare out;
+  double& delivered_n = out.delivered_n;
   for (int i = 0; i < n; ++i) {
     const Tug& t = in.tugs[i];
     const auto k = static_cast<std::size_t>(i);
@@ -132,9 +149,11 @@ double order_tugs(const AutopilotParams& p, const AutopilotInput& in, const Brid
       else fx = -std::clamp(pull_needed * share, holdback, top);
     }
     // the slow yaw moment, shared by bollard pull times lever: N = x_a Y - y_a X
-    if (steers(t) && lateral_weight > 0.0 && t.attach_b.x() != 0.0) {
-      const double share = t.bollard_pull * std::abs(t.attach_b.x()) / lateral_weight;
-      fy = (s.yaw_demand * share + t.attach_b.y() * fx) / t.attach_b.x();
+    double yaw_share = 0.0;
+    const bool shares_yaw = steers(t) && lateral_weight > 0.0 && t.attach_b.x() != 0.0;
+    if (shares_yaw) {
+      yaw_share = s.yaw_demand * t.bollard_pull * std::abs(t.attach_b.x()) / lateral_weight;
+      fy = (yaw_share + t.attach_b.y() * fx) / t.attach_b.x();
     } else if (t.attachment == TugAttachment::kAlongside && t.attach_b.x() != 0.0) {
       fy = s.yaw_demand / t.attach_b.x();
       fy = t.attach_b.y() >= 0.0 ? std::min(fy, 0.0) : std::max(fy, 0.0);  // it only pushes
@@ -143,8 +162,20 @@ double order_tugs(const AutopilotParams& p, const AutopilotInput& in, const Brid
       // within the towline's sector about dead astern: more pull astern for more lateral
       const double max_angle = in.holding ? p.hold_tug_max_angle : p.stern_tug_max_angle;
       const double tan_max = std::tan(max_angle);
-      if (std::abs(fy) > tan_max * -fx) fx = -std::min(std::abs(fy) / tan_max, t.bollard_pull);
+      if (std::abs(fy) > tan_max * -fx) {
+        fx = -std::min(std::abs(fy) / tan_max, t.bollard_pull);
+        // off the centreline that pull astern yaws the ship too (-y_a X): the lateral pull
+        // is set again for it, once (what is left is (y_a / (x_a tan_max))^2 of its yaw share:
+        // under 1 % for the ASD on the port quarter, -24 m / -150 m)
+        if (shares_yaw && t.attach_b.y() != 0.0) {
+          fy = (yaw_share + t.attach_b.y() * fx) / t.attach_b.x();
+          if (std::abs(fy) > tan_max * -fx) fx = -std::min(std::abs(fy) / tan_max, t.bollard_pull);
+        }
+      }
       fy = std::clamp(fy, tan_max * fx, -tan_max * fx);
+      // the pull astern this lateral pull needs whatever the speed asks of the tug: the
+      // engine trim leaves the tugs at least that (engine_want)
+      if (!in.holding) out.lateral_astern += std::min(std::abs(fy) / tan_max, t.bollard_pull);
     }
     if (t.attachment == TugAttachment::kBow) fx = std::max(fx, 0.0);
     // a towline tug's order is a bearing from the track (it stays put while the ship yaws);
@@ -211,7 +242,7 @@ double order_tugs(const AutopilotParams& p, const AutopilotInput& in, const Brid
       s.last_tug[k] = in.time;
     }
   }
-  return delivered_n;
+  return out;
 }
 
 }  // namespace
@@ -276,7 +307,9 @@ Band stern_tug_band(const AutopilotParams& p, const AutopilotInput& in) {
 }
 
 // The engine as the trim: the telegraph step wanted now, one step from the present (or 0).
-int engine_want(const AutopilotParams& p, const AutopilotInput& in, const Bridge& b, const AutopilotState& s) {
+// lateral_astern: the pull astern the tugs' lateral orders need (order_tugs) [N].
+int engine_want(const AutopilotParams& p, const AutopilotInput& in, const Bridge& b, const AutopilotState& s,
+                double lateral_astern) {
   const int stop = telegraph_index(Telegraph::kStop);
   if (in.holding) {
     // held on the hawser: stop, and astern only while the tanker closes the facility
@@ -289,8 +322,13 @@ int engine_want(const AutopilotParams& p, const AutopilotInput& in, const Bridge
   const int up = s.telegraph < kTelegraphSteps - 1 ? 1 : 0;
   const int down = s.telegraph > 0 ? -1 : 0;
   const Band tug_band = stern_tug_band(p, in);
-  const double lo = tug_band.lo, hi = tug_band.hi;  // (plain names: a lambda may not capture a structured binding in C++17)
-  if (hi > lo) {
+  const double lo0 = tug_band.lo, hi0 = tug_band.hi;
+  // the tugs' lateral work costs pull astern within their towlines' sector (item 4): the
+  // engine covers it, the band laid above that pull with its own width so that the trim
+  // does not hunt as the lateral work comes and goes
+  const double lo = std::max(lo0, lateral_astern);
+  const double hi = hi0 > lo0 ? std::max(hi0, lateral_astern + (hi0 - lo0)) : hi0;
+  if (hi0 > lo0) {
     // the stern tug keeps the speed: the engine moves only when its pull leaves the band,
     // and only to a step that brings it nearer the band
     const auto miss = [&](int step) {
@@ -302,8 +340,9 @@ int engine_want(const AutopilotParams& p, const AutopilotInput& in, const Bridge
     const double pull = b.engine_x(s.telegraph) - s.surge_demand;
     const int dir = pull < lo ? up : down;
     // more ahead only when the ship is really too slow: even dead slow ahead outpulls the
-    // tug's band, and a VLCC slows by itself and the tug's hold-back along the profile
-    if (dir > 0 && direction_of(s.telegraph + dir) > 0 && -in.error[3] < speed_gate(p, in)) return 0;
+    // tug's band, and a VLCC slows by itself and the tug's hold-back along the profile (the
+    // tugs' lateral work is no such slowing: it is a brake the master knows of)
+    if (dir > 0 && direction_of(s.telegraph + dir) > 0 && pull < lo0 && -in.error[3] < speed_gate(p, in)) return 0;
     // nor to a step ahead that outpulls the band so far that before the order can be
     // taken back (engine_interval) the ship gathers more way than the error that justified
     // it (dead slow ahead against a tug at its top): that is the kick ahead's work, for a
@@ -412,7 +451,8 @@ void decide(const AutopilotParams& p, const AutopilotDesign& d, const AutopilotI
   const double dead_zone = p.tug_yaw_dead_zone * p.max_force.z();
   const double slow = s.yaw_demand;
   s.yaw_demand = std::copysign(std::max(std::abs(slow) - dead_zone, 0.0), slow);
-  const double tugs_n = order_tugs(p, in, b, flow.U, tau.x(), s);
+  const TugShare tug_share = order_tugs(p, in, b, flow.U, tau.x(), s);
+  const double tugs_n = tug_share.delivered_n;
   s.yaw_demand = slow;
 
   // rudder: the rest of the yaw moment, within what its inflow gives now
@@ -464,7 +504,7 @@ void decide(const AutopilotParams& p, const AutopilotDesign& d, const AutopilotI
     s.engine_want = 0;
     return;
   }
-  const int want = engine_want(p, in, b, s);
+  const int want = engine_want(p, in, b, s, tug_share.lateral_astern);
   if (want != s.engine_want) {
     s.engine_want = want;
     s.engine_want_since = in.time;

@@ -43,6 +43,25 @@
 //      speed_kick_interval. Dead slow ahead is not given as a trim when it would outrun the
 //      tug's band by more than the speed gate before it could be taken back. That is how a master closes the last cables on a
 //      tanker held back by a tug.
+//    - the tugs' lateral work is not free: a towline tug pulls within its sector about dead
+//      astern (stern_tug_max_angle), so a lateral pull Y costs at least |Y| / tan of it astern,
+//      whatever the speed asks of the tug. The engine trim leaves the tugs at least that pull
+//      (the band [holdback, stern_tug_max_fraction x BP] is laid above it with its own
+//      width, and more ahead for it needs no speed error beyond the gate): otherwise the
+//      tugs' steering is a brake the speed loop does not know of (measured with the ASD
+//      below sharing the yaw work: the approach's limit from ahead 1.02 without this rule,
+//      1.16 with it; the single stern tug's limits unchanged to three digits).
+//    - a tug on a quarter towline (the ASD on the port quarter chock) shares the slow yaw
+//      work with the centreline stern tug by bollard pull times lever, its pull astern
+//      (what it delivers now) taken off what the stern tug holds back, its lateral pull set
+//      again once for the yaw its own pull astern gives off the centreline (-y_a X). With
+//      quarter_tug_standby it stands by instead and takes over only when the centreline
+//      stern tugs fail. Measured on the bundled study (offrisk limits
+//      scenarios/limits/west_africa_spread.toml, stern 75 t + ASD 60 t, approach): from
+//      ahead M 0.97 -> 1.16 and at 30 deg 0.73 -> 0.95 (the standby role's limits were the
+//      single tug's to three digits), at 210 deg 0.31 -> 0.34; at 60-150, 240, 270 and
+//      330 deg 0.01-0.035 lower (0.1-0.35 kn of wind: those limits are set by the track
+//      missed at a creep, not by the tugs).
 //    - a tug on a towline (stern, centre lead aft) is ordered a bearing from the track, not
 //      from the ship's head: the tug stays where it is while the tanker yaws, so its pull
 //      along the track restores the heading (approach.cpp turns the order into b each step).
@@ -141,6 +160,7 @@ struct AutopilotParams {
   double drift_max = 15.0 * kDeg;         ///< largest drift allowance [rad]
   double drift_min_speed = 0.05;          ///< below this speed asked for, the allowance is kept, not learnt [m/s]
   double tug_only_gain = 0.3;             ///< fraction of the LQ's yaw gain used when the tugs alone steer (item 7) [-]
+  bool quarter_tug_standby = false;       ///< a tug on a quarter towline stands by while a centreline stern tug works (item 4), instead of sharing the yaw work
 };
 
 /// The precomputed controller: the LQ gain and the damping of the linear model.

@@ -202,6 +202,7 @@ void read_autopilot(Section& root, eng::AutopilotParams& p) {
   set("drift_allowance_max_deg", p.drift_max, eng::kDeg);
   set("drift_allowance_min_speed_knots", p.drift_min_speed, eng::kKnot);
   if (const auto v = s->optional_number("tug_only_gain_fraction", Range{0.0, 1.0, false, true})) p.tug_only_gain = *v;
+  if (const auto r = s->optional_choice("quarter_tug_role", {"share", "standby"})) p.quarter_tug_standby = *r == "standby";
   s->finish();
 }
 
