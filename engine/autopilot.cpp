@@ -104,12 +104,16 @@ TugShare order_tugs(const AutopilotParams& p, const AutopilotInput& in, const Br
   for (int i = 0; i < n; ++i) {
     if (usable(i) && holds_back(in.tugs[i])) aft_bp += in.tugs[i].bollard_pull;
   }
-  // the yaw moment is shared by every tug on a line (item 4); with quarter_tug_standby a tug
-  // on a quarter line stands by instead, and takes it over when the holding-back tugs fail
-  // (or when there are none)
+  // on the approach and held on the hawser the yaw moment is shared by every tug on a line
+  // (item 4); with quarter_tug_standby, and backing away (a departure, u_ref < 0: the stern
+  // tug pulls the ship astern, and a second tug sharing was not measured there), a tug on a
+  // quarter line stands by instead, and takes it over when the holding-back tugs fail (or
+  // when there are none)
+  const bool approach = !in.holding && in.speed_ref >= 0.0;
+  const bool quarter_shares = in.speed_ref >= 0.0 && !p.quarter_tug_standby;
   const auto steers = [&](const Tug& t) {
     return t.attachment != TugAttachment::kAlongside &&
-           (!p.quarter_tug_standby || aft_bp <= 0.0 || holds_back(t) || !on_towline(t.attachment));
+           (quarter_shares || aft_bp <= 0.0 || holds_back(t) || !on_towline(t.attachment));
   };
   double lateral_weight = 0.0;
   for (int i = 0; i < n; ++i) {
@@ -173,9 +177,11 @@ TugShare order_tugs(const AutopilotParams& p, const AutopilotInput& in, const Br
         }
       }
       fy = std::clamp(fy, tan_max * fx, -tan_max * fx);
-      // the pull astern this lateral pull needs whatever the speed asks of the tug: the
-      // engine trim leaves the tugs at least that (engine_want)
-      if (!in.holding) out.lateral_astern += std::min(std::abs(fy) / tan_max, t.bollard_pull);
+      // the pull astern this lateral pull needs whatever the speed asks of the tug: on the
+      // approach a brake the engine trim covers (engine_want); backing away (a departure)
+      // that pull is the way the ship is going, and held on the hawser the tug's pull is
+      // fixed, so neither counts it
+      if (approach) out.lateral_astern += std::min(std::abs(fy) / tan_max, t.bollard_pull);
     }
     if (t.attachment == TugAttachment::kBow) fx = std::max(fx, 0.0);
     // a towline tug's order is a bearing from the track (it stays put while the ship yaws);

@@ -47,16 +47,19 @@
 //      astern (stern_tug_max_angle), so a lateral pull Y costs at least |Y| / tan of it astern,
 //      whatever the speed asks of the tug. The engine trim leaves the tugs at least that pull
 //      (the band [holdback, stern_tug_max_fraction x BP] is laid above it with its own
-//      width, and more ahead for it needs no speed error beyond the gate): otherwise the
-//      tugs' steering is a brake the speed loop does not know of (measured with the ASD
+//      width, and more ahead for it needs no speed error beyond the gate), on the approach
+//      only (backing away that pull is the way the ship goes): otherwise the tugs'
+//      steering is a brake the speed loop does not know of (measured with the ASD
 //      below sharing the yaw work: the approach's limit from ahead 1.02 without this rule,
 //      1.16 with it; the single stern tug's limits unchanged to three digits).
 //    - a tug on a quarter towline (the ASD on the port quarter chock) shares the slow yaw
 //      work with the centreline stern tug by bollard pull times lever, its pull astern
 //      (what it delivers now) taken off what the stern tug holds back, its lateral pull set
-//      again once for the yaw its own pull astern gives off the centreline (-y_a X). With
-//      quarter_tug_standby it stands by instead and takes over only when the centreline
-//      stern tugs fail. Measured on the bundled study (offrisk limits
+//      again once for the yaw its own pull astern gives off the centreline (-y_a X), on
+//      the approach and in the hold. With quarter_tug_standby, and on a departure (the
+//      stern tug pulls the ship astern; sharing there was not measured to help: the
+//      study's two-tug departure limits moved both ways by up to a factor 4), it stands by
+//      instead and takes over only when the centreline stern tugs fail. Measured on the bundled study (offrisk limits
 //      scenarios/limits/west_africa_spread.toml, stern 75 t + ASD 60 t, approach): from
 //      ahead M 0.97 -> 1.16 and at 30 deg 0.73 -> 0.95 (the standby role's limits were the
 //      single tug's to three digits), at 210 deg 0.31 -> 0.34; at 60-150, 240, 270 and
