@@ -2,6 +2,11 @@
 // ballast approach measured with it (the figures of a competent crew: a few engine orders
 // an hour, no reversals without need, a stern tug that keeps pulling, no limit cycles).
 #include <doctest/doctest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "engine/approach.hpp"
 #include "engine/conduct.hpp"
@@ -27,6 +32,26 @@ Conduct tally_hour(Telegraph t, Force f) {
     tally.observe(i, 1.0, o, 1, 35.0 * kDeg, 0.0, 0.0);
   }
   return tally.finish();
+}
+// calm.toml with the 60 t ASD on a towline from the port quarter chock added (the second
+// tug configuration of scenarios/limits/west_africa_spread.toml), in role `role`, written
+// to a scratch file whose paths point into the source tree
+std::string calm_with_quarter_tug(const std::string& role) {
+  std::ifstream in(source_path("scenarios/cases/calm.toml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string t = text.str();
+  const std::string dir = source_path("scenarios/");
+  for (std::size_t at = t.find("\"../"); at != std::string::npos; at = t.find("\"../", at + 1))
+    t.replace(at + 1, 3, dir);
+  const std::string tug = "[[tug]]\nfile = \"" + dir + "tugs/asd_escort_60t.toml\"\nattachment = \"stern\"\n"
+                          "attach_x_m = -150.0\nattach_y_m = -24.0\n\n[environment]";
+  t.replace(t.find("[environment]"), 13, tug);
+  t += "\n[autopilot]\nquarter_tug_role = \"" + role + "\"\n";
+  const std::string f = (std::filesystem::temp_directory_path() /
+                         ("offrisk_quarter_tug_" + role + "_" + std::to_string(::getpid()) + ".toml")).string();
+  std::ofstream(f) << t;
+  return f;
 }
 }  // namespace
 
@@ -87,5 +112,29 @@ TEST_SUITE("engine/conduct") {
     CHECK(c.rudder_limit_fraction() <= 0.10);
     CHECK(c.per_hour(c.flip_backs) <= 2.0);
     CHECK(o.tug_max_fraction[0] <= 0.8);  // within the reserve the weather window asks for
+  }
+
+  TEST_CASE("a second tug on a quarter towline shares the steering of the calm approach, and stands by when told to") {
+    const auto run = [](const std::string& role) {
+      const std::string f = calm_with_quarter_tug(role);
+      const auto sc = offrisk::scenarios::load_scenario(f);
+      std::filesystem::remove(f);
+      REQUIRE(sc.model.tugs.size() == 2);
+      return simulate_approach(sc.model, sc.run);
+    };
+    const Outcome share = run("share"), standby = run("standby");
+    INFO("share: " << share.reason << "; standby: " << standby.reason);
+    REQUIRE(share.status == RunStatus::kConnected);
+    REQUIRE(standby.status == RunStatus::kConnected);
+    // standing by it gives no order; sharing it pulls (18 % of its bollard pull measured on
+    // offrisk-engine/9), as a competent crew's second tug does, within the reserve
+    CHECK(standby.tug_max_fraction[1] == 0.0);
+    CHECK(share.tug_max_fraction[1] > 0.05);
+    CHECK(share.tug_max_fraction[1] <= 0.8);
+    // and the crew's conduct stays that of the single tug's criteria above
+    const Conduct& c = share.conduct;
+    CHECK(c.per_hour(c.telegraph_changes) <= 12.0);
+    CHECK(c.per_hour(c.flip_backs) <= 2.0);
+    CHECK(c.per_hour(c.tug_on_off_cycles) <= 2.0);
   }
 }
