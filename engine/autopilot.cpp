@@ -60,7 +60,7 @@ RelativeFlow flow_of(const State& x, const Environment& env) {
 // A tug on a quarter chock (an escort on the port quarter) does not keep the speed: a
 // steady pull astern from off the centreline would yaw the ship, and the lateral pull that
 // cancels it would set the ship sideways (no actuator forward to hold the bow). It shares
-// the yaw work (order_tugs), or stands by with quarter_tug_standby.
+// the yaw work (order_tugs) with quarter_tug_standby false, or stands by (the default).
 bool holds_back(const Tug& t) {
   return on_towline(t.attachment) && std::abs(t.attach_b.y()) < kOnCentreline;
 }

@@ -52,19 +52,22 @@
 //      steering is a brake the speed loop does not know of (measured with the ASD
 //      below sharing the yaw work: the approach's limit from ahead 1.02 without this rule,
 //      1.16 with it; the single stern tug's limits unchanged to three digits).
-//    - a tug on a quarter towline (the ASD on the port quarter chock) shares the slow yaw
-//      work with the centreline stern tug by bollard pull times lever, its pull astern
+//    - a tug on a quarter towline (the ASD on the port quarter chock) stands by on its line
+//      and steers only when the centreline stern tugs fail (quarter_tug_standby, the
+//      default). With quarter_tug_standby false (`quarter_tug_role = "share"`) it shares
+//      the slow yaw work with the stern tug by bollard pull times lever, its pull astern
 //      (what it delivers now) taken off what the stern tug holds back, its lateral pull set
 //      again once for the yaw its own pull astern gives off the centreline (-y_a X), on
-//      the approach and in the hold. With quarter_tug_standby, and on a departure (the
-//      stern tug pulls the ship astern; sharing there was not measured to help: the
-//      study's two-tug departure limits moved both ways by up to a factor 4), it stands by
-//      instead and takes over only when the centreline stern tugs fail. Measured on the bundled study (offrisk limits
-//      scenarios/limits/west_africa_spread.toml, stern 75 t + ASD 60 t, approach): from
-//      ahead M 0.97 -> 1.16 and at 30 deg 0.73 -> 0.95 (the standby role's limits were the
-//      single tug's to three digits), at 210 deg 0.31 -> 0.34; at 60-150, 240, 270 and
-//      330 deg 0.01-0.035 lower (0.1-0.35 kn of wind: those limits are set by the track
-//      missed at a creep, not by the tugs).
+//      the approach and in the hold (a departure keeps it standing by: sharing there moved
+//      the study's two-tug departure limits both ways by up to a factor 4, unexplained).
+//      Sharing is not the default because it does not widen the window: measured on the
+//      bundled study (offrisk limits scenarios/limits/west_africa_spread.toml, stern 75 t
+//      + ASD 60 t, approach) on offrisk-engine/8 it gave M 0.97 -> 1.16 from ahead and
+//      0.73 -> 0.95 at 30 deg, but on offrisk-engine/9 (the hawser at every stage, the
+//      exact cross-flow integral) 1.05 -> 1.00 from ahead and 0.69 -> 0.15 at 30 deg, the
+//      approach there passing at M 0.2, 0.7 and 0.9 and missing the point by 30 m at 0.3
+//      and 0.5 with 4.7-7.6 flip-backs an hour: a second tug that narrows the window is not
+//      a crew's. Standing by, the two-tug window is the one-tug window.
 //    - a tug on a towline (stern, centre lead aft) is ordered a bearing from the track, not
 //      from the ship's head: the tug stays where it is while the tanker yaws, so its pull
 //      along the track restores the heading (approach.cpp turns the order into b each step).
@@ -163,7 +166,7 @@ struct AutopilotParams {
   double drift_max = 15.0 * kDeg;         ///< largest drift allowance [rad]
   double drift_min_speed = 0.05;          ///< below this speed asked for, the allowance is kept, not learnt [m/s]
   double tug_only_gain = 0.3;             ///< fraction of the LQ's yaw gain used when the tugs alone steer (item 7) [-]
-  bool quarter_tug_standby = false;       ///< a tug on a quarter towline stands by while a centreline stern tug works (item 4), instead of sharing the yaw work
+  bool quarter_tug_standby = true;        ///< a tug on a quarter towline stands by while a centreline stern tug works (item 4); false: it shares the yaw work
 };
 
 /// The precomputed controller: the LQ gain and the damping of the linear model.
