@@ -94,9 +94,9 @@ enum class ScenarioKind { kApproach, kDeparture };
 ///              A step is at most the autopilot's control_interval: the master decides as
 ///              often as under the reference (a decision interval grown with the distance
 ///              to go changed the outcomes, docs/store.md §3). The hold on the hawser
-///              takes such steps too, up to its end (the hawser's load is held over a
-///              step, as under the reference: the line's period with the tanker is
-///              minutes); departures and emergencies run at dt throughout. Between two
+///              takes such steps too, up to its end (the hawser's load is evaluated at
+///              every stage, vessel.hpp StateLoad, under both integrators); departures
+///              and emergencies run at dt throughout. Between two
 ///              steps under the same actuation, environment and extra load the pair's
 ///              last stage is the next one's first (vessel.hpp AdaptiveCarry).
 enum class Integrator { kRk4, kAdaptive };

@@ -136,8 +136,9 @@ struct Orders {
 
 /// An extra load that depends on the state, evaluated at every stage of a step: the
 /// hawser, whose tension follows the chock's distance. Held over a step instead, a stiff
-/// line is coupled explicitly, which feeds energy into it: on calm.toml's hold the peak
-/// tension was 606 kN at dt 0.5 s and 757 kN at 0.1 s (2026-12-24). load_b(context, x)
+/// line is coupled explicitly, and its peaks grow with the step: on calm.toml's hold in
+/// the adaptive integrator's steps of up to 2 s the peak tension was 898 kN held and
+/// 734 kN evaluated at every stage (RK4 dt 0.1 s: 723 kN; 2026-12-24). load_b(context, x)
 /// [N, N, N m] in b; none when load_b is null. context_size: the bytes of *context that,
 /// with load_b, decide the load (what the context points to must not change while they
 /// are the same); 0 or more than AdaptiveCarry keeps: the load is never carried over.
