@@ -109,6 +109,7 @@ add_dependencies(offrisk_cli_tests offrisk)
 # `offrisk run` on the small campaign of tests/data: runs the binary, reads its stores
 offrisk_test(offrisk_campaign_tests
   tools_campaign_test.cpp
+  tools_campaign_sampled_test.cpp
   tools_campaigns_cli_test.cpp)
 target_link_libraries(offrisk_campaign_tests PRIVATE SQLite::SQLite3)
 add_dependencies(offrisk_campaign_tests offrisk)
