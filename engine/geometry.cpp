@@ -180,14 +180,19 @@ ClosestPoints closest_points(const Polygon& a, const Polygon& b) noexcept {
   // in the same order, so the result is bit for bit the one of all pairs — at a fraction of
   // the work when the polygons are far apart. The margin (1 nm, and 1e-9 relative) is far
   // above the rounding of a computed distance, which could otherwise fall a few ulps below
-  // the computed gap.
-  const auto beaten = [&best](double g) { return g > best.distance + 1e-9 * (1.0 + best.distance); };
+  // the computed gap. The gap is compared squared (no hypot per pair): its rounding is as
+  // far below the margin, and a square that overflows is of a gap beyond any finite best.
+  // Skipping fewer pairs is always exact (the brute force); only a skip must be sound.
+  const auto beaten = [&best](double gap2) {
+    const double bound = best.distance + 1e-9 * (1.0 + best.distance);
+    return gap2 > bound * bound;
+  };
   Point b_lo = b.vertices[0], b_hi = b.vertices[0];
   for (const Point& q : b.vertices) b_lo = b_lo.cwiseMin(q), b_hi = b_hi.cwiseMax(q);
   const auto gap = [](const Point& lo0, const Point& hi0, const Point& lo1, const Point& hi1) {
     const double gx = std::max({0.0, lo0.x() - hi1.x(), lo1.x() - hi0.x()});
     const double gy = std::max({0.0, lo0.y() - hi1.y(), lo1.y() - hi0.y()});
-    return std::hypot(gx, gy);
+    return gx * gx + gy * gy;  // squared
   };
   for (std::size_t i = 0; i < na; ++i) {
     const Point& a0 = a.vertices[i];

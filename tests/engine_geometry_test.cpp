@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
+#include <random>
 
 #include "engine/geometry.hpp"
 #include "engine/units.hpp"
@@ -13,6 +15,32 @@ namespace {
 Polygon rectangle(double x0, double y0, double x1, double y1) {
   return Polygon{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}};
 }
+
+// closest_points as it was before any pair was skipped: every pair of segments in order
+ClosestPoints closest_points_of_all_pairs(const Polygon& a, const Polygon& b) {
+  ClosestPoints best{std::numeric_limits<double>::infinity(), {0, 0}, {0, 0}};
+  const std::size_t na = a.vertices.size(), nb = b.vertices.size();
+  const auto consider = [&best](const Point& pa, const Point& pb) {
+    const double d = (pa - pb).norm();
+    if (d < best.distance) best = {d, pa, pb};
+  };
+  for (std::size_t i = 0; i < na; ++i) {
+    const Point& a0 = a.vertices[i];
+    const Point& a1 = a.vertices[(i + 1) % na];
+    for (std::size_t j = 0; j < nb; ++j) {
+      const Point& b0 = b.vertices[j];
+      const Point& b1 = b.vertices[(j + 1) % nb];
+      if (const auto x = segment_intersection(a0, a1, b0, b1)) return {0.0, *x, *x};
+      consider(a0, closest_on_segment(b0, b1, a0).point);
+      consider(closest_on_segment(a0, a1, b0).point, b0);
+    }
+  }
+  if (contains(b, a.vertices[0])) return {0.0, a.vertices[0], a.vertices[0]};
+  if (contains(a, b.vertices[0])) return {0.0, b.vertices[0], b.vertices[0]};
+  return best;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 }  // namespace
 
 TEST_SUITE("engine/geometry") {
@@ -168,5 +196,34 @@ TEST_SUITE("engine/geometry") {
     CHECK(c.vertices.size() == 12);
     CHECK(signed_area(c) > kPi * 25.0);
     CHECK(boundary_distance(c, {0.0, 0.0}) == doctest::Approx(5.0));
+  }
+
+  TEST_CASE("the pruned closest points equal those of all pairs bit for bit, from overlap to far apart") {
+    // a tanker-like hull (pointed bow, square stern) placed about a round and a square
+    // obstacle at random headings and ranges, many of them within a few metres or touching
+    const Polygon hull{{{-160, -28}, {120, -28}, {160, 0}, {120, 28}, {-160, 28}}};
+    const Polygon obstacles[] = {circle_outline(60.0, 24), rectangle(-150, -30, 150, 30)};
+    std::mt19937_64 gen(20261224);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    Polygon placed = hull;
+    int tried = 0, differ = 0, touching = 0;
+    for (const Polygon& obstacle : obstacles) {
+      for (int k = 0; k < 4000; ++k) {
+        const double bearing = 2.0 * kPi * unit(gen), heading = 2.0 * kPi * unit(gen);
+        // ranges from overlapping to 1 km, denser near contact
+        const double range = 60.0 + 240.0 * std::pow(unit(gen), 3.0) + (k % 10 == 0 ? 1000.0 * unit(gen) : 0.0);
+        transform_into(hull, Point(range * std::cos(bearing), range * std::sin(bearing)), heading, placed);
+        const ClosestPoints fast = closest_points(placed, obstacle);
+        const ClosestPoints all = closest_points_of_all_pairs(placed, obstacle);
+        ++tried;
+        touching += fast.distance == 0.0;
+        differ += !(same_bits(fast.distance, all.distance) && same_bits(fast.on_a.x(), all.on_a.x()) &&
+                    same_bits(fast.on_a.y(), all.on_a.y()) && same_bits(fast.on_b.x(), all.on_b.x()) &&
+                    same_bits(fast.on_b.y(), all.on_b.y()));
+      }
+    }
+    CHECK(tried == 8000);
+    CHECK(touching > 100);  // the overlapping poses are tried too
+    CHECK(differ == 0);
   }
 }
