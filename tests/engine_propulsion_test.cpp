@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "engine/propeller_series.hpp"
 #include "engine/propulsion.hpp"
@@ -52,6 +53,40 @@ TEST_SUITE("engine/propulsion") {
     CHECK(kt0 == doctest::Approx(0.346).epsilon(0.005));
     CHECK(-b4_70_thrust_coefficient(kPi) / b4_70_thrust_coefficient(0.0) == doctest::Approx(0.737).epsilon(0.005));
     CHECK(b4_70_thrust_coefficient(2.0 * kPi + 0.3) == doctest::Approx(b4_70_thrust_coefficient(0.3)));
+  }
+
+  TEST_CASE("the unrolled B4-70 series equals the counted loop bit for bit at any angle") {
+    // the series as it was written before it was unrolled (propeller_series.cpp's tables)
+    constexpr double A[31] = {2.8757,   13.007,   0.62869,   2.8104,    -1.6832,  -4.4894,  0.37703,  3.1647,
+                              -0.13492, -1.9905,  0.17576,   1.975,     -0.11063, -0.069828, 0.25665, 0.80681,
+                              -0.18781, 0.29821,  0.48643,   0.33893,   -0.26851, 0.096098, 0.2145,   0.06644,
+                              -0.1321,  0.016378, 0.012367,  -0.16113,  -0.10536, -0.041139, -0.0089569};
+    constexpr double B[31] = {0.0,      -77.762,  -1.3032,   10.58,     -1.0413,  4.5769,   1.4296,   -0.39612,
+                              -0.9917,  2.0759,   0.90153,   -0.029877, -0.56354, 0.94773,  0.23681,  -0.53204,
+                              -0.071537, 0.52768, 0.0174,    -0.68105,  -0.204,   0.14086,  -0.057914, -0.44898,
+                              -0.11454, -0.012005, -0.11932, -0.24427,  0.049882, 0.063587, -0.073611};
+    const auto counted = [&](double beta) {
+      const double c1 = std::cos(beta), s1 = std::sin(beta);
+      double ck = 1.0, sk = 0.0, sum = 0.0;
+      for (int k = 0; k < 31; ++k) {
+        sum += A[k] * ck + B[k] * sk;
+        const double c_next = ck * c1 - sk * s1;
+        sk = sk * c1 + ck * s1;
+        ck = c_next;
+      }
+      return sum / 100.0;
+    };
+    int differ = 0, tried = 0;
+    const auto check = [&](double beta) {
+      const double a = b4_70_thrust_coefficient(beta), b = counted(beta);
+      differ += std::memcmp(&a, &b, sizeof a) != 0;
+      ++tried;
+    };
+    for (int i = -200000; i <= 200000; ++i) check(i * (2.0 * kPi / 100000.0) + 1e-7 * (i % 13));
+    for (const double beta : {0.0, -0.0, 0.5 * kPi, -0.5 * kPi, kPi, -kPi, 1e-300, 40.0})
+      check(beta);
+    CHECK(tried == 400009);
+    CHECK(differ == 0);
   }
 
   TEST_CASE("shaft speed follows the order at the rate limit") {
