@@ -48,14 +48,6 @@ double hysteretic_angle(double wanted, double present, double step, double band)
   return std::abs(wrap_pi(order - present)) < 1e-9 ? present : order;  // ±180° (and its rounding) is one bearing
 }
 
-// the relative flow the hull sees in state x
-RelativeFlow flow_of(const State& x, const Environment& env) {
-  const double c = std::cos(x[kPsi]), s = std::sin(x[kPsi]);
-  const double uc = c * env.current_n.x() + s * env.current_n.y();
-  const double vc = -s * env.current_n.x() + c * env.current_n.y();
-  return relative_flow(x[kU] - uc, x[kV] - vc, x[kR]);
-}
-
 // The stern tugs that keep the speed by their pull astern: on a towline on the centreline.
 // A tug on a quarter chock (an escort on the port quarter) does not keep the speed: a
 // steady pull astern from off the centreline would yaw the ship, and the lateral pull that
@@ -402,8 +394,10 @@ void decide(const AutopilotParams& p, const AutopilotDesign& d, const AutopilotI
   const State& x = in.x;
 
   // LQ demand, then the internal model: cancel what the ship feels now, add the design damping
-  const RelativeFlow flow = flow_of(x, in.env);
-  const Loads idle = compute_loads(v, x, {0.0, 0.0}, in.env);
+  // the relative flow the hull sees now, and the loads with the actuators idle at that flow
+  const double c = std::cos(x[kPsi]), sn = std::sin(x[kPsi]);
+  const RelativeFlow flow = water_flow(x, in.env, c, sn);
+  const Loads idle = compute_loads(v, x, {0.0, 0.0}, in.env, c, sn, flow);
   const Eigen::Vector3d nu_r(flow.u, flow.v, flow.r);
   // the drift allowance (item 6), learnt from the cross-track offset
   Eigen::Matrix<double, 6, 1> e = in.error;

@@ -31,14 +31,20 @@ Eigen::Vector2d rudder_inflow(const Rudder& rd, const Propeller& p, double rho, 
 
 Eigen::Vector3d rudder_force(const Rudder& rd, const Propeller& p, double rho, double length,
                              const RelativeFlow& f, double u_p, double thrust, double delta) noexcept {
+  return rudder_force(rd, p, rho, length, f, u_p, thrust, delta, std::sin(delta), std::cos(delta));
+}
+
+Eigen::Vector3d rudder_force(const Rudder& rd, const Propeller& p, double rho, double length,
+                             const RelativeFlow& f, double u_p, double thrust, double delta,
+                             double sin_delta, double cos_delta) noexcept {
   const Eigen::Vector2d in = rudder_inflow(rd, p, rho, length, f, u_p, thrust);
   const double u_R = in.x(), v_R = in.y();
   const double alpha = delta - std::atan2(v_R, u_R);
   const double F_N = 0.5 * rho * rd.area * (u_R * u_R + v_R * v_R) * rd.f_alpha * std::sin(alpha);
   const double x_R = rd.x_R_prime * length;
   const double x_H = rd.x_H_prime * length;
-  return {-(1.0 - rd.t_R) * F_N * std::sin(delta), -(1.0 + rd.a_H) * F_N * std::cos(delta),
-          -(x_R + rd.a_H * x_H) * F_N * std::cos(delta)};
+  return {-(1.0 - rd.t_R) * F_N * sin_delta, -(1.0 + rd.a_H) * F_N * cos_delta,
+          -(x_R + rd.a_H * x_H) * F_N * cos_delta};
 }
 
 double advance_rudder(const Rudder& rd, double delta, double delta_cmd, double dt) noexcept {

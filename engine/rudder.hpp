@@ -43,6 +43,12 @@ struct Rudder {
 Eigen::Vector3d rudder_force(const Rudder& rd, const Propeller& p, double rho, double length,
                              const RelativeFlow& f, double u_p, double thrust, double delta) noexcept;
 
+/// The same with sin_delta = std::sin(delta) and cos_delta = std::cos(delta) given: the
+/// same bits, for the integrators, whose stages within a step share the rudder angle.
+Eigen::Vector3d rudder_force(const Rudder& rd, const Propeller& p, double rho, double length,
+                             const RelativeFlow& f, double u_p, double thrust, double delta,
+                             double sin_delta, double cos_delta) noexcept;
+
 /// Inflow at the rudder (u_R, v_R) [m/s] of the MMG model above, for the allocation of the
 /// autopilot (which inverts F_N for a wanted yaw moment).
 Eigen::Vector2d rudder_inflow(const Rudder& rd, const Propeller& p, double rho, double length,

@@ -56,16 +56,33 @@ void finalize_vessel(Vessel& v) {
 
 namespace {
 
-// the loads with cos and sin of the heading given, so that derivative() computes them once
-Loads loads_at(const Vessel& v, const State& x, double c, double s, const Actuation& a,
-               const Environment& env) noexcept {
+// sin and cos of the rudder angle last asked for: an integrator's stages within one step
+// share the angle (the midpoint stages always, all of them while the rudder rests), and
+// libm gives the same bits for the same angle every time
+class RudderTrig {
+ public:
+  void at(double delta) noexcept {
+    if (known_ && std::memcmp(&delta, &delta_, sizeof delta) == 0) return;
+    delta_ = delta;
+    sin_ = std::sin(delta);
+    cos_ = std::cos(delta);
+    known_ = true;
+  }
+  double sin() const noexcept { return sin_; }
+  double cos() const noexcept { return cos_; }
+
+ private:
+  bool known_ = false;
+  double delta_ = 0.0, sin_ = 0.0, cos_ = 0.0;
+};
+
+// the loads with cos and sin of the heading and the relative flow given, so that
+// derivative() computes the trigonometry once and decide() not again; with `trig`, the
+// rudder angle's sin and cos are taken from it
+Loads loads_at(const Vessel& v, const State& x, double c, double s, const RelativeFlow& flow,
+               const Actuation& a, const Environment& env, RudderTrig* trig = nullptr) noexcept {
   Loads f;
   const double u = x[kU], vv = x[kV], r = x[kR];
-
-  // velocity relative to the water, in b
-  const double uc = c * env.current_n.x() + s * env.current_n.y();
-  const double vc = -s * env.current_n.x() + c * env.current_n.y();
-  const RelativeFlow flow = relative_flow(u - uc, vv - vc, r);
   const double ur = flow.u, vr = flow.v;
 
   // propeller first: the Abkowitz hull needs the thrust at its nominal rate
@@ -91,7 +108,11 @@ Loads loads_at(const Vessel& v, const State& x, double c, double s, const Actuat
   }
 
   // rudder (the Abkowitz series carries its own rudder terms)
-  if (v.family == HullFamily::kMmg) {
+  if (v.family == HullFamily::kMmg && trig) {
+    trig->at(a.rudder);
+    f.rudder = rudder_force(v.rudder, v.propeller, v.rho, v.length, flow, u_p, f.thrust, a.rudder, trig->sin(),
+                            trig->cos());
+  } else if (v.family == HullFamily::kMmg) {
     f.rudder = rudder_force(v.rudder, v.propeller, v.rho, v.length, flow, u_p, f.thrust, a.rudder);
   }
 
@@ -114,16 +135,31 @@ Loads loads_at(const Vessel& v, const State& x, double c, double s, const Actuat
 
 }  // namespace
 
-Loads compute_loads(const Vessel& v, const State& x, const Actuation& a,
-                    const Environment& env) noexcept {
-  return loads_at(v, x, std::cos(x[kPsi]), std::sin(x[kPsi]), a, env);
+RelativeFlow water_flow(const State& x, const Environment& env, double c, double s) noexcept {
+  // velocity relative to the water, in b
+  const double uc = c * env.current_n.x() + s * env.current_n.y();
+  const double vc = -s * env.current_n.x() + c * env.current_n.y();
+  return relative_flow(x[kU] - uc, x[kV] - vc, x[kR]);
 }
 
-State derivative(const Vessel& v, const State& x, const Actuation& a, const Environment& env,
-                 const Eigen::Vector3d& tau_ext_b) noexcept {
+Loads compute_loads(const Vessel& v, const State& x, const Actuation& a,
+                    const Environment& env) noexcept {
+  const double c = std::cos(x[kPsi]), s = std::sin(x[kPsi]);
+  return loads_at(v, x, c, s, water_flow(x, env, c, s), a, env);
+}
+
+Loads compute_loads(const Vessel& v, const State& x, const Actuation& a, const Environment& env,
+                    double c, double s, const RelativeFlow& flow) noexcept {
+  return loads_at(v, x, c, s, flow, a, env);
+}
+
+namespace {
+
+State derivative_at(const Vessel& v, const State& x, const Actuation& a, const Environment& env,
+                    const Eigen::Vector3d& tau_ext_b, RudderTrig* trig) noexcept {
   const double c = std::cos(x[kPsi]);
   const double s = std::sin(x[kPsi]);
-  const Loads f = loads_at(v, x, c, s, a, env);
+  const Loads f = loads_at(v, x, c, s, water_flow(x, env, c, s), a, env, trig);
   const Eigen::Vector3d force = f.total() + tau_ext_b;
   const Eigen::Vector3d nu_r_dot = v.mass_inverse * force;
 
@@ -142,6 +178,13 @@ State derivative(const Vessel& v, const State& x, const Actuation& a, const Envi
   return d;
 }
 
+}  // namespace
+
+State derivative(const Vessel& v, const State& x, const Actuation& a, const Environment& env,
+                 const Eigen::Vector3d& tau_ext_b) noexcept {
+  return derivative_at(v, x, a, env, tau_ext_b, nullptr);
+}
+
 bool step(const Vessel& v, VesselState& s, const Orders& o, const Environment& env,
           const Eigen::Vector3d& tau_ext_b, double dt, const StateLoad& load) noexcept {
   // actuators move first, at their rate limits; inside the step they are linear in time
@@ -151,12 +194,13 @@ bool step(const Vessel& v, VesselState& s, const Orders& o, const Environment& e
   const double n0 = s.engine.n;
   const double n1 = e1.n;
 
+  RudderTrig trig;
   const auto f = [&](double t, const State& x) {
     const double k = t / dt;
     const Actuation a{delta0 + k * (delta1 - delta0), n0 + k * (n1 - n0)};
     // (without a state load the same bits as before it existed: tau + 0 would turn -0 to +0)
-    if (load) return derivative(v, x, a, env, Eigen::Vector3d(tau_ext_b + load.load_b(load.context, x)));
-    return derivative(v, x, a, env, tau_ext_b);
+    if (load) return derivative_at(v, x, a, env, Eigen::Vector3d(tau_ext_b + load.load_b(load.context, x)), &trig);
+    return derivative_at(v, x, a, env, tau_ext_b, &trig);
   };
   State next = rk4_step(f, 0.0, s.x, dt);
   if (!next.allFinite()) return false;
@@ -213,6 +257,7 @@ bool step_adaptive(const Vessel& v, VesselState& s, const Orders& o, const Envir
     k1 = carry->k;
     have_k1 = true;
   }
+  RudderTrig trig;  // across the substeps too: the angle rests between orders
   double t = 0.0;
   double hs = std::clamp(substep, tol.min_substep, h);
   while (t < h) {
@@ -228,8 +273,8 @@ bool step_adaptive(const Vessel& v, VesselState& s, const Orders& o, const Envir
       const Actuation a{delta0 + k * (delta1 - delta0), n0 + k * (n1 - n0)};
       const double along = (start + tau) / h;  // of the whole step, for the extra load
       const Eigen::Vector3d extra_b(tau0_b + along * (tau1_b - tau0_b));
-      if (load) return derivative(v, y, a, env, Eigen::Vector3d(extra_b + load.load_b(load.context, y)));
-      return derivative(v, y, a, env, extra_b);
+      if (load) return derivative_at(v, y, a, env, Eigen::Vector3d(extra_b + load.load_b(load.context, y)), &trig);
+      return derivative_at(v, y, a, env, extra_b, &trig);
     };
     if (!have_k1) {
       k1 = f(0.0, x);

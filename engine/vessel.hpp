@@ -115,6 +115,16 @@ struct Loads {
 Loads compute_loads(const Vessel& v, const State& x, const Actuation& a,
                     const Environment& env) noexcept;
 
+/// The flow relative to the water of state x in env, with c, s = cos, sin of x[kPsi]: the
+/// one compute_loads forms, bit for bit (the autopilot needs it for itself too).
+RelativeFlow water_flow(const State& x, const Environment& env, double c, double s) noexcept;
+
+/// compute_loads for a caller that already holds c, s = cos, sin of x[kPsi] and
+/// flow = water_flow(x, env, c, s): the same loads bit for bit, without the trigonometry
+/// and the flow again. Precondition: c, s and flow are those of x and env.
+Loads compute_loads(const Vessel& v, const State& x, const Actuation& a, const Environment& env,
+                    double c, double s, const RelativeFlow& flow) noexcept;
+
 /// Time derivative of the state with an extra load tau_ext_b [N, N, N m] in b (tugs,
 /// hawser). Pure, noexcept, no allocation.
 State derivative(const Vessel& v, const State& x, const Actuation& a, const Environment& env,

@@ -2,8 +2,10 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstring>
 #include <initializer_list>
 #include <limits>
+#include <random>
 
 #include "engine/embedded_rk.hpp"
 #include "engine/rk4.hpp"
@@ -43,6 +45,76 @@ TEST_SUITE("engine/vessel") {
     // the KVLCC2 model self-propels at about 11.85 rps at 1.179 m/s (docs/physics.md §8)
     const Vessel m = bundled_vessel("kvlcc2_model");
     CHECK(self_propulsion_rps(m, 1.179) == doctest::Approx(11.85).epsilon(0.005));
+  }
+
+  TEST_CASE("the loads from a known heading and flow equal compute_loads bit for bit") {
+    // random states, actuations and environments (current, wind, waves) on both hull families
+    std::mt19937_64 gen(20261224);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    const auto same = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+      return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0;
+    };
+    int differ = 0, tried = 0;
+    for (const char* name : {"kvlcc2", "mariner"}) {
+      const Vessel v = bundled_vessel(name);
+      for (int i = 0; i < 3000; ++i) {
+        State x;
+        x << 100.0 * unit(gen), 100.0 * unit(gen), 4.0 * unit(gen), 3.0 * unit(gen), 0.6 * unit(gen),
+            0.01 * unit(gen);
+        const Actuation a{0.6 * unit(gen), 1.5 * unit(gen)};
+        Environment env;
+        env.current_n = Eigen::Vector2d(unit(gen), unit(gen));
+        if (i % 2 == 0) env.wind_speed = 20.0 * std::abs(unit(gen)), env.wind_from = 4.0 * unit(gen);
+        if (i % 3 == 0) env.hs = 3.0 * std::abs(unit(gen)), env.tp = 10.0, env.waves_from = 4.0 * unit(gen);
+        const double c = std::cos(x[kPsi]), s = std::sin(x[kPsi]);
+        // the flow as the autopilot formed it before it asked water_flow
+        const RelativeFlow flow = relative_flow(x[kU] - (c * env.current_n.x() + s * env.current_n.y()),
+                                                x[kV] - (-s * env.current_n.x() + c * env.current_n.y()), x[kR]);
+        const RelativeFlow w = water_flow(x, env, c, s);
+        const Loads known = compute_loads(v, x, a, env, c, s, w);
+        const Loads fresh = compute_loads(v, x, a, env);
+        ++tried;
+        differ += !(std::memcmp(&flow, &w, sizeof flow) == 0 && same(known.hull, fresh.hull) &&
+                    same(known.propeller, fresh.propeller) && same(known.rudder, fresh.rudder) &&
+                    same(known.wind, fresh.wind) && same(known.waves, fresh.waves) &&
+                    std::memcmp(&known.thrust, &fresh.thrust, sizeof(double)) == 0);
+      }
+    }
+    CHECK(tried == 6000);
+    CHECK(differ == 0);
+  }
+
+  TEST_CASE("a step sharing the rudder angle's sine and cosine between its stages equals one computing them at each") {
+    // the step as written before it shared them: RK4 over derivative(), which computes its own
+    const Vessel v = bundled_vessel("kvlcc2");
+    const auto reference = [&v](VesselState s, const Orders& o, const Environment& env, double dt) {
+      const double delta0 = s.rudder, delta1 = advance_rudder(v.rudder, delta0, o.rudder, dt);
+      const EngineState e1 = advance_engine(v.engine, s.engine, o.rps, dt);
+      const double n0 = s.engine.n, n1 = e1.n;
+      const auto f = [&](double t, const State& x) {
+        const double k = t / dt;
+        return derivative(v, x, {delta0 + k * (delta1 - delta0), n0 + k * (n1 - n0)}, env, Eigen::Vector3d::Zero());
+      };
+      State next = rk4_step(f, 0.0, s.x, dt);
+      next[kPsi] = next[kPsi] - 2.0 * kPi * std::floor((next[kPsi] + kPi) / (2.0 * kPi));
+      return next;
+    };
+    Environment env;
+    env.current_n = Eigen::Vector2d(0.3, -0.2);
+    VesselState s;
+    s.x << 0.0, 0.0, 0.3, 3.0, 0.1, 0.001;
+    s.engine = {0.5, 1, 0.0};
+    int differ = 0, tried = 0;
+    // the rudder moving to its orders and resting at them, ahead and astern
+    for (const Orders o : {Orders{0.3, 0.8}, Orders{0.3, 0.8}, Orders{-0.1, -0.5}, Orders{-0.1, -0.5}, Orders{0.0, 0.0}}) {
+      for (int i = 0; i < 300; ++i, ++tried) {
+        const State want = reference(s, o, env, 0.5);
+        REQUIRE(step(v, s, o, env, Eigen::Vector3d::Zero(), 0.5));
+        differ += std::memcmp(want.data(), s.x.data(), sizeof(double) * 6) != 0;
+      }
+    }
+    CHECK(tried == 1500);
+    CHECK(differ == 0);
   }
 
   TEST_CASE("the published Abkowitz series is reproduced at its nominal propeller rate") {
