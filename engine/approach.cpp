@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "engine/approach_phases.hpp"
@@ -187,12 +188,15 @@ void start_run(const ApproachModel& m, const ApproachCase& c, Run& run, Outcome&
 }
 
 
-ExternalForces tugs_and_hawser(const ApproachModel& m, const Environment& env, double h, int multiple, Run& run,
-                               Outcome& out) {
+ExternalForces tugs_and_hawser(const ApproachModel& m, const Look& k_look, const Environment& env, double h,
+                               int multiple, Run& run, Outcome& out) {
   const State& x = run.s.x;
   Eigen::Vector3d tau = Eigen::Vector3d::Zero(), tau_start = Eigen::Vector3d::Zero();
   const bool adaptive = m.scenario.integrator != Integrator::kRk4;
-  const double c = std::cos(x[kPsi]), sn = std::sin(x[kPsi]);  // once: one sincos, not two of each
+  // once: one sincos, not two of each, and none when look_at took them at this heading
+  const bool looked = std::memcmp(&k_look.psi, &x[kPsi], sizeof(double)) == 0;
+  const double c = looked ? k_look.cos_psi : std::cos(x[kPsi]);
+  const double sn = looked ? k_look.sin_psi : std::sin(x[kPsi]);
   const double stw = std::hypot(x[kU] - (c * env.current_n.x() + sn * env.current_n.y()),
                                 x[kV] - (-sn * env.current_n.x() + c * env.current_n.y()));
   for (int i = 0; i < run.n_tugs; ++i) {
@@ -405,7 +409,7 @@ Outcome simulate_approach(const ApproachModel& m, const ApproachCase& c,
                           k.across, k.u_track - ref.u_ref);
     }
 
-    const detail::ExternalForces ext = detail::tugs_and_hawser(m, env, h, multiple, run, out);
+    const detail::ExternalForces ext = detail::tugs_and_hawser(m, k, env, h, multiple, run, out);
     if (trace) detail::sample_trace(m, k, env, ext.hawser_tension, telegraph, run, out, *trace);
 
     // one step of the ship, then the facility swings and the contact detection

@@ -284,6 +284,9 @@ Look look_at(const ApproachModel& m, const Run& run) noexcept {
   k.speed_over_ground = std::hypot(x[kU], x[kV]);
   const double ct = tr.t.x(), st = tr.t.y();  // cos and sin of tr.heading (track_in_n)
   k.u_track = ct * (x[kU] * c - x[kV] * s) + st * (x[kU] * s + x[kV] * c);
+  k.psi = x[kPsi];
+  k.cos_psi = c;
+  k.sin_psi = s;
   return k;
 }
 

@@ -89,6 +89,8 @@ struct Look {
   double across;            ///< offset to starboard of the track [m]
   double speed_over_ground; ///< [m/s]
   double u_track;           ///< speed over ground along the track [m/s]
+  double psi;               ///< the heading looked at [rad], x[kPsi]
+  double cos_psi, sin_psi;  ///< its cos and sin, for tugs_and_hawser at the same heading
 };
 
 Look look_at(const ApproachModel& m, const Run& run) noexcept;
@@ -135,9 +137,10 @@ struct ExternalForces {
 };
 
 /// advances the tugs over h [s] (a step of `multiple` reference steps) and updates the
-/// hawser; their load on the ship and the run's tug and hawser figures
-ExternalForces tugs_and_hawser(const ApproachModel& m, const Environment& env, double h, int multiple, Run& run,
-                               Outcome& out);
+/// hawser; their load on the ship and the run's tug and hawser figures. k is this step's
+/// look: its cos and sin of the heading are taken when the heading is still the same bits
+ExternalForces tugs_and_hawser(const ApproachModel& m, const Look& k, const Environment& env, double h, int multiple,
+                               Run& run, Outcome& out);
 
 /// one trace sample every trace_interval (the trace grows)
 void sample_trace(const ApproachModel& m, const Look& k, const Environment& env, double tension, int telegraph,

@@ -211,7 +211,7 @@ struct ManualRun::Impl {
       run.conduct.observe(run.s.time, sc.dt, run.ap, run.tugs_made_fast ? run.n_tugs : 0, m.vessel.rudder.max_angle,
                           k.across, k.u_track - ref.u_ref);
     }
-    const detail::ExternalForces ext = detail::tugs_and_hawser(m, env, sc.dt, 1, run, out);
+    const detail::ExternalForces ext = detail::tugs_and_hawser(m, k, env, sc.dt, 1, run, out);
     tension = ext.hawser_tension;
     detail::sample_trace(m, k, env, tension, run.ap.telegraph, run, out, trace);
     const Pose from = pose_of(run.s.x);
