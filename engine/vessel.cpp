@@ -79,10 +79,12 @@ class RudderTrig {
 // the loads with cos and sin of the heading and the relative flow given, so that
 // derivative() computes the trigonometry once and decide() not again; with `trig`, the
 // rudder angle's sin and cos are taken from it
-Loads loads_at(const Vessel& v, const State& x, double c, double s, const RelativeFlow& flow,
+Loads loads_at(const Vessel& v, const State& x, double c, double s, const RelativeFlow* known_flow,
                const Actuation& a, const Environment& env, RudderTrig* trig = nullptr) noexcept {
   Loads f;
   const double u = x[kU], vv = x[kV], r = x[kR];
+  // (formed here unless given: kept in registers, not passed through memory)
+  const RelativeFlow flow = known_flow ? *known_flow : water_flow(x, env, c, s);
   const double ur = flow.u, vr = flow.v;
 
   // propeller first: the Abkowitz hull needs the thrust at its nominal rate
@@ -145,12 +147,12 @@ RelativeFlow water_flow(const State& x, const Environment& env, double c, double
 Loads compute_loads(const Vessel& v, const State& x, const Actuation& a,
                     const Environment& env) noexcept {
   const double c = std::cos(x[kPsi]), s = std::sin(x[kPsi]);
-  return loads_at(v, x, c, s, water_flow(x, env, c, s), a, env);
+  return loads_at(v, x, c, s, nullptr, a, env);
 }
 
 Loads compute_loads(const Vessel& v, const State& x, const Actuation& a, const Environment& env,
                     double c, double s, const RelativeFlow& flow) noexcept {
-  return loads_at(v, x, c, s, flow, a, env);
+  return loads_at(v, x, c, s, &flow, a, env);
 }
 
 namespace {
@@ -159,7 +161,7 @@ State derivative_at(const Vessel& v, const State& x, const Actuation& a, const E
                     const Eigen::Vector3d& tau_ext_b, RudderTrig* trig) noexcept {
   const double c = std::cos(x[kPsi]);
   const double s = std::sin(x[kPsi]);
-  const Loads f = loads_at(v, x, c, s, water_flow(x, env, c, s), a, env, trig);
+  const Loads f = loads_at(v, x, c, s, nullptr, a, env, trig);
   const Eigen::Vector3d force = f.total() + tau_ext_b;
   const Eigen::Vector3d nu_r_dot = v.mass_inverse * force;
 
