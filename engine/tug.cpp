@@ -10,6 +10,8 @@
 namespace offrisk::engine {
 namespace {
 
+constexpr std::size_t kScanNodes = 16;  // axes up to this many nodes are scanned, longer ones bisected
+
 /// Lower node index and weight t in [0, 1] of `at` on an increasing axis, ends held.
 struct Bracket {
   std::size_t lo;
@@ -20,7 +22,15 @@ Bracket bracket(const std::vector<double>& axis, double at) noexcept {
   // NaN (a diverging ship) is taken as the first node: never an index past the table
   if (n < 2 || !(at > axis.front())) return {0, 0.0};
   if (at >= axis.back()) return {n - 2, 1.0};
-  const auto hi = static_cast<std::size_t>(std::upper_bound(axis.begin(), axis.end(), at) - axis.begin());
+  // the first node above `at`, upper_bound's: a diagram's axes have a handful of nodes, for
+  // which a forward scan is cheaper than bisection (it stops before the last node, which
+  // is above `at`)
+  std::size_t hi = 1;
+  if (n <= kScanNodes) {
+    while (!(at < axis[hi])) ++hi;
+  } else {
+    hi = static_cast<std::size_t>(std::upper_bound(axis.begin(), axis.end(), at) - axis.begin());
+  }
   const std::size_t lo = hi - 1;
   return {lo, (at - axis[lo]) / (axis[hi] - axis[lo])};
 }

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <vector>
 
 #include "engine/geometry.hpp"
 #include "engine/tug.hpp"
@@ -78,6 +80,62 @@ TEST_SUITE("engine/tug") {
     CHECK(c(-1.0, 0.5 * kPi, 0.0) == doctest::Approx(c(1.0, 0.5 * kPi, 0.0)));
     CHECK(c(0.5, -0.3, 1.0) == doctest::Approx(c(0.5, 0.3, 1.0)));
     CHECK(c(0.5, 0.3 + 2.0 * kPi, 1.0) == doctest::Approx(c(0.5, 0.3, 1.0)));
+  }
+
+  TEST_CASE("the capability look-up equals the bisecting look-up bit for bit, inside, outside and on the nodes") {
+    // the trilinear look-up as written with upper_bound on every axis
+    const auto bisecting = [](const TugCapability& c, double speed, double direction, double hs) {
+      struct At {
+        std::size_t lo;
+        double t;
+      };
+      const auto at = [](const std::vector<double>& axis, double x) {
+        const std::size_t n = axis.size();
+        if (n < 2 || !(x > axis.front())) return At{0, 0.0};
+        if (x >= axis.back()) return At{n - 2, 1.0};
+        const auto hi = static_cast<std::size_t>(std::upper_bound(axis.begin(), axis.end(), x) - axis.begin());
+        return At{hi - 1, (x - axis[hi - 1]) / (axis[hi] - axis[hi - 1])};
+      };
+      const At bs = at(c.speed, std::abs(speed)), bd = at(c.direction, std::abs(wrap_pi(direction))), bh = at(c.hs, hs);
+      const std::size_t nd = c.direction.size(), nh = c.hs.size();
+      const std::size_t ds = c.speed.size() > 1 ? 1 : 0, dd = nd > 1 ? 1 : 0, dh = nh > 1 ? 1 : 0;
+      double edge[2][2];
+      for (std::size_t i = 0; i < 2; ++i)
+        for (std::size_t j = 0; j < 2; ++j) {
+          const std::size_t base = ((bs.lo + i * ds) * nd + (bd.lo + j * dd)) * nh + bh.lo;
+          edge[i][j] = c.fraction[base] + bh.t * (c.fraction[base + dh] - c.fraction[base]);
+        }
+      const double lo = edge[0][0] + bd.t * (edge[0][1] - edge[0][0]);
+      const double hi = edge[1][0] + bd.t * (edge[1][1] - edge[1][0]);
+      return lo + bs.t * (hi - lo);
+    };
+    // the test diagram, and one shaped like the bundled ones (uneven nodes, 7 x 6 x 6)
+    TugCapability big;
+    for (const double kn : {0.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0}) big.speed.push_back(kn * kKnot);
+    for (const double deg : {0.0, 60.0, 90.0, 120.0, 150.0, 180.0}) big.direction.push_back(deg * kDeg);
+    big.hs = {0.0, 1.0, 2.0, 3.0, 4.0, 5.0};
+    for (int i = 0; i < 7 * 6 * 6; ++i) big.fraction.push_back(0.05 + 0.9 * std::fmod(0.618034 * i, 1.0));
+    REQUIRE(big.valid());
+    int tried = 0, differ = 0;
+    for (const TugCapability& c : {test_capability(), big}) {
+      const auto check = [&](double speed, double direction, double hs) {
+        const double a = c(speed, direction, hs), b = bisecting(c, speed, direction, hs);
+        differ += std::memcmp(&a, &b, sizeof a) != 0;
+        ++tried;
+      };
+      for (int i = 0; i < 20000; ++i) {
+        // a low-discrepancy walk over and beyond every axis, and its nodes exactly
+        const double speed = -1.0 + 9.0 * std::fmod(0.7548776662 * i, 1.0);
+        const double direction = -4.0 + 8.0 * std::fmod(0.5698402910 * i, 1.0);
+        const double hs = -0.5 + 6.5 * std::fmod(0.4142135624 * i, 1.0);
+        check(speed, direction, hs);
+        const std::size_t k = static_cast<std::size_t>(i);
+        check(c.speed[k % c.speed.size()], c.direction[k % c.direction.size()], c.hs[k % c.hs.size()]);
+      }
+      check(std::numeric_limits<double>::quiet_NaN(), 0.3, 1.0);
+    }
+    CHECK(tried == 2 * 40001);
+    CHECK(differ == 0);
   }
 
   TEST_CASE("a malformed tug capability diagram is not valid") {
