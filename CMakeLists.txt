@@ -66,6 +66,12 @@ if(OFFRISK_SANITIZE)
   string(REPLACE ";" "," _offrisk_san "${OFFRISK_SANITIZE}")
   add_compile_options(-fsanitize=${_offrisk_san} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${_offrisk_san})
+  # RelWithDebInfo's -g cut to line tables (-g1; clang reads it as -gline-tables-only): a
+  # sanitizer's report still names the function, file and line of every frame, which is all
+  # CI reads from it, while the compile costs about a quarter to a third less CPU and the
+  # objects a quarter of the size (the CI presets asan, tsan and fuzz; .ci/run's budget).
+  # A Debug sanitizer build keeps its full -g for a debugger.
+  add_compile_options($<$<CONFIG:RelWithDebInfo>:-g1>)
 endif()
 if(OFFRISK_FUZZ)
   # coverage instrumentation for every library the fuzz targets link; the targets add
