@@ -2,8 +2,17 @@
 # (doctest_discover_tests). Tests are silent and deterministic (docs/architecture.md §7).
 include(doctest)
 
+# Under the sanitizers (RelWithDebInfo: the asan, tsan presets) the tests' own code is
+# compiled at -O1: it only drives the libraries, which keep -O2, and its doctest assertions
+# are the dearest code of the sanitized build (a CLI test file about 40 % less CPU at -O1
+# than at -O2, with -g1). The release build keeps -O3 on it, and its -Werror warnings.
+if(OFFRISK_SANITIZE)
+  set(OFFRISK_TEST_OPT $<$<CONFIG:RelWithDebInfo>:-O1>)
+endif()
+
 add_library(offrisk_test_main OBJECT test_main.cpp)
 target_link_libraries(offrisk_test_main PUBLIC doctest::doctest)
+target_compile_options(offrisk_test_main PRIVATE ${OFFRISK_TEST_OPT})
 
 # offrisk_test(NAME SOURCES...): one doctest executable linked to every library. Its ctest
 # names are the test cases' names, after ${OFFRISK_TEST_PREFIX} when that is set (the hydro
@@ -16,6 +25,7 @@ function(offrisk_test name)
   target_compile_definitions(${name} PRIVATE OFFRISK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              OFFRISK_BINARY="$<TARGET_FILE:offrisk>")
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_options(${name} PRIVATE ${OFFRISK_TEST_OPT})
   # a ctest test whose filter matches no test case (a name with ';' splits in two) must
   # fail, not pass having run nothing (issue 18, item 7). Each test is labelled with its
   # executable's name: the tsan test preset selects the executables it builds by label.
