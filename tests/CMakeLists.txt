@@ -29,12 +29,19 @@ function(offrisk_test name)
   # a ctest test whose filter matches no test case (a name with ';' splits in two) must
   # fail, not pass having run nothing (issue 18, item 7). Each test is labelled with its
   # executable's name: the tsan test preset selects the executables it builds by label.
+  # OFFRISK_TEST_COST (set before the call): ctest's COST, so that executables with tests
+  # of a minute or more start first under -j on a fresh clone, which has no timings yet
+  # (declared last, the hydro tests stretched the sanitizer run's tail on one core)
+  set(_cost)
+  if(OFFRISK_TEST_COST)
+    set(_cost COST ${OFFRISK_TEST_COST})
+  endif()
   if(OFFRISK_TEST_PREFIX)
     doctest_discover_tests(${name} ADD_LABELS 0 TEST_PREFIX "${OFFRISK_TEST_PREFIX}"
-                           PROPERTIES FAIL_REGULAR_EXPRESSION "${OFFRISK_NO_TEST_RAN}" LABELS ${name})
+                           PROPERTIES FAIL_REGULAR_EXPRESSION "${OFFRISK_NO_TEST_RAN}" LABELS ${name} ${_cost})
   else()
     doctest_discover_tests(${name} ADD_LABELS 0 PROPERTIES FAIL_REGULAR_EXPRESSION "${OFFRISK_NO_TEST_RAN}"
-                           LABELS ${name})
+                           LABELS ${name} ${_cost})
   endif()
 endfunction()
 set(OFFRISK_NO_TEST_RAN "test cases: *0 *[|]")  # doctest's summary when its filter matched nothing
@@ -117,11 +124,13 @@ target_link_libraries(offrisk_cli_tests PRIVATE offrisk::db SQLite::SQLite3)
 add_dependencies(offrisk_cli_tests offrisk)
 
 # `offrisk run` on the small campaign of tests/data: runs the binary, reads its stores
+set(OFFRISK_TEST_COST 30)  # campaigns run, killed and run again: tens of seconds each under ASan
 offrisk_test(offrisk_campaign_tests
   tools_campaign_test.cpp
   tools_campaign_sampled_test.cpp
   tools_campaigns_cli_test.cpp)
 target_link_libraries(offrisk_campaign_tests PRIVATE SQLite::SQLite3)
+unset(OFFRISK_TEST_COST)
 add_dependencies(offrisk_campaign_tests offrisk)
 if(OFFRISK_WITH_MPI AND MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
   target_compile_definitions(offrisk_campaign_tests PRIVATE OFFRISK_MPIRUN="${MPIEXEC_EXECUTABLE}")
@@ -221,6 +230,7 @@ set(OFFRISK_TEST_PREFIX "hydro/")
 # the hydrodynamic core (hydro/): WAMIT readers, retardation functions, the Cummins equation,
 # irregular-sea wave loads and the time- against frequency-domain RAO check, on the bundled
 # databases of hydro/data
+set(OFFRISK_TEST_COST 60)  # the RAO checks run for a minute and more under ASan
 offrisk_test(offrisk_hydro_tests
   hydro_cummins_test.cpp
   hydro_large_yaw_test.cpp
@@ -232,13 +242,16 @@ offrisk_test(offrisk_hydro_tests
   hydro_wave_position_test.cpp
   hydro_waves_test.cpp)
 target_link_libraries(offrisk_hydro_tests PRIVATE offrisk::hydro offrisk::hydro_netcdf PkgConfig::NETCDF)
+unset(OFFRISK_TEST_COST)
 
 # the Cummins step under a counting operator new: its own binary, single-threaded
 offrisk_test(offrisk_hydro_allocation_tests hydro_no_allocation_test.cpp counting_new.cpp)
 target_link_libraries(offrisk_hydro_allocation_tests PRIVATE offrisk::hydro)
 
 # `offrisk hydro` through the binary: the database figures against the WAMIT files, exit 2 on bad input
+set(OFFRISK_TEST_COST 60)  # --time-domain: a Cummins run, a minute under ASan
 offrisk_test(offrisk_hydro_cli_tests tools_hydro_cli_test.cpp)
+unset(OFFRISK_TEST_COST)
 target_link_libraries(offrisk_hydro_cli_tests PRIVATE offrisk::hydro offrisk::hydro_netcdf)
 add_dependencies(offrisk_hydro_cli_tests offrisk)
 add_test(NAME "hydro/report: the offrisk hydro --html page of the FPSO opens in headless Chromium with every chart drawn and no console message"
