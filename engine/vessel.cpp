@@ -110,12 +110,11 @@ Loads loads_at(const Vessel& v, const State& x, double c, double s, const Relati
   }
 
   // rudder (the Abkowitz series carries its own rudder terms)
-  if (v.family == HullFamily::kMmg && trig) {
-    trig->at(a.rudder);
-    f.rudder = rudder_force(v.rudder, v.propeller, v.rho, v.length, flow, u_p, f.thrust, a.rudder, trig->sin(),
-                            trig->cos());
-  } else if (v.family == HullFamily::kMmg) {
-    f.rudder = rudder_force(v.rudder, v.propeller, v.rho, v.length, flow, u_p, f.thrust, a.rudder);
+  if (v.family == HullFamily::kMmg) {
+    RudderTrig once;  // (no integrator's: this call's own)
+    RudderTrig& t = trig ? *trig : once;
+    t.at(a.rudder);
+    f.rudder = rudder_force(v.rudder, v.propeller, v.rho, v.length, flow, u_p, f.thrust, a.rudder, t.sin(), t.cos());
   }
 
   // wind: air velocity relative to the ship's own velocity over ground, in b
