@@ -12,7 +12,6 @@
 #include <chrono>
 #include <csignal>
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -20,18 +19,17 @@
 #include <thread>
 #include <vector>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
+#include "tests/child_process.hpp"
 #include "tests/cli_run.hpp"
 #include "tests/support.hpp"
 #include "tests/temp_file.hpp"
 
-extern char** environ;
-
 using offrisk::testing::contains;
+using offrisk::testing::Run;
+using offrisk::testing::child::Child;
+using offrisk::testing::child::Connection;
+using offrisk::testing::child::count;
+using offrisk::testing::child::run_offrisk;
 using offrisk::testing::json_value;
 using offrisk::testing::slurp;
 using offrisk::testing::source_path;
@@ -44,94 +42,6 @@ const std::string kSmall = data("small.toml");  // 8 sea states of 600 s
 const std::string kSlow = data("slow.toml");    // the same 8 of 3600 s: long enough to be killed part way
 constexpr std::int64_t kStates = 8;
 
-struct Run {
-  int status;  // -1 when killed by a signal
-  std::string out, err;
-};
-
-// offrisk in the background, stdout and stderr to temporary files
-struct Child {
-  pid_t pid = -1;
-  TempFile out{"dt_stdout"}, err{"dt_stderr"};
-  explicit Child(const std::vector<std::string>& args) {
-    std::vector<std::string> text{OFFRISK_BINARY};
-    text.insert(text.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (std::string& a : text) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t files;
-    posix_spawn_file_actions_init(&files);
-    posix_spawn_file_actions_addopen(&files, 1, out.path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&files, 2, err.path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int rc = posix_spawn(&pid, argv[0], &files, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&files);
-    REQUIRE(rc == 0);
-  }
-  bool ended(int& raw) const { return waitpid(pid, &raw, WNOHANG) == pid; }
-  Run wait(int raw = -1) const {
-    if (raw == -1) REQUIRE(waitpid(pid, &raw, 0) == pid);
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out.path), slurp(err.path)};
-  }
-};
-
-Run run_bin(const std::vector<std::string>& args) { return Child(args).wait(); }
-
-// a connection of our own; every row as text, REALs as the hex of their bits ("?": no such table yet)
-struct Connection {
-  sqlite3* db = nullptr;
-  explicit Connection(const std::string& path, int flags = SQLITE_OPEN_READONLY) {
-    if (sqlite3_open_v2(path.c_str(), &db, flags, nullptr) != SQLITE_OK) {
-      sqlite3_close(db);
-      db = nullptr;
-    } else {
-      sqlite3_busy_timeout(db, 2000);
-    }
-  }
-  ~Connection() { sqlite3_close(db); }
-  Connection(const Connection&) = delete;
-  Connection& operator=(const Connection&) = delete;
-  std::vector<std::string> rows(const std::string& sql) const {
-    sqlite3_stmt* st = nullptr;
-    if (!db || sqlite3_prepare_v2(db, sql.c_str(), -1, &st, nullptr) != SQLITE_OK) {
-      sqlite3_finalize(st);
-      return {"?"};
-    }
-    std::vector<std::string> out;
-    int rc;
-    while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
-      std::string row;
-      for (int i = 0; i < sqlite3_column_count(st); ++i) {
-        switch (sqlite3_column_type(st, i)) {
-          case SQLITE_NULL: row += "NULL"; break;
-          case SQLITE_INTEGER: row += std::to_string(sqlite3_column_int64(st, i)); break;
-          case SQLITE_FLOAT: {
-            const double x = sqlite3_column_double(st, i);
-            std::uint64_t bits;
-            std::memcpy(&bits, &x, sizeof bits);
-            char hex[24];
-            std::snprintf(hex, sizeof hex, "r%016llx", static_cast<unsigned long long>(bits));
-            row += hex;
-            break;
-          }
-          default: row += reinterpret_cast<const char*>(sqlite3_column_text(st, i)); break;
-        }
-        row += '|';
-      }
-      out.push_back(row);
-    }
-    sqlite3_finalize(st);
-    if (rc != SQLITE_DONE) return {"?"};
-    return out;
-  }
-  std::int64_t number(const std::string& sql) const {
-    const std::vector<std::string> r = rows(sql);
-    if (r.size() != 1 || r[0] == "?") return -1;
-    return std::stoll(r[0]);
-  }
-};
-
-std::int64_t count(const std::string& store, const std::string& sql) { return Connection(store).number(sql); }
-
 // what two stores must share bit for bit: the sea states and every result
 std::vector<std::string> results(const std::string& store) {
   const Connection c(store);
@@ -142,7 +52,7 @@ std::vector<std::string> results(const std::string& store) {
 
 std::vector<std::string> uninterrupted(const std::string& file) {
   const TempFile store("dt_reference");
-  const Run r = run_bin({"run", file, "--db", store.path, "--threads", "2", "--json"});
+  const Run r = run_offrisk({"run", file, "--db", store.path, "--threads", "2", "--json"});
   REQUIRE(r.status == 0);
   REQUIRE(count(store.path, "SELECT count(*) FROM sea_state_result") == kStates);
   return results(store.path);
@@ -162,11 +72,11 @@ void rewritten(const std::string& from, const std::string& out, const std::strin
 TEST_SUITE("downtime/cli") {
   TEST_CASE("one thread and two store bit-identical sea-state results, and a second run runs nothing") {
     const TempFile one("dt_one"), two("dt_two");
-    const Run a = run_bin({"run", kSmall, "--db", one.path, "--threads", "1", "--batch", "3", "--json"});
+    const Run a = run_offrisk({"run", kSmall, "--db", one.path, "--threads", "1", "--batch", "3", "--json"});
     REQUIRE(a.status == 0);
     CHECK(contains(a.out, "\"sea_states_this_time\": 8,"));
     CHECK(contains(a.out, "\"complete\": true"));
-    const Run b = run_bin({"run", kSmall, "--db", two.path, "--threads", "2", "--json"});
+    const Run b = run_offrisk({"run", kSmall, "--db", two.path, "--threads", "2", "--json"});
     REQUIRE(b.status == 0);
     CHECK(count(one.path, "SELECT count(*) FROM sea_state") == kStates);
     CHECK(count(one.path, "SELECT count(*) FROM sea_state_result") == kStates);
@@ -176,7 +86,7 @@ TEST_SUITE("downtime/cli") {
     CHECK(Connection(one.path).rows("SELECT path FROM downtime_input_file ORDER BY rowid LIMIT 1") ==
           std::vector<std::string>{std::filesystem::path(kSmall).lexically_normal().string() + "|"});
     const std::string before = slurp(one.path);
-    const Run again = run_bin({"run", kSmall, "--db", one.path, "--json"});
+    const Run again = run_offrisk({"run", kSmall, "--db", one.path, "--json"});
     CHECK(again.status == 0);
     CHECK(contains(again.out, "\"sea_states_this_time\": 0,"));
     CHECK(results(one.path) == results(two.path));
@@ -185,14 +95,14 @@ TEST_SUITE("downtime/cli") {
   TEST_CASE("results lost from a store are run again and come back bit for bit") {
     const std::vector<std::string> reference = uninterrupted(kSmall);
     const TempFile store("dt_resumed");
-    REQUIRE(run_bin({"run", kSmall, "--db", store.path, "--threads", "1"}).status == 0);
+    REQUIRE(run_offrisk({"run", kSmall, "--db", store.path, "--threads", "1"}).status == 0);
     {
       const Connection c(store.path, SQLITE_OPEN_READWRITE);
       CHECK(c.rows("DELETE FROM sea_state_result WHERE rowid % 3 != 0").empty());
     }
     const std::int64_t kept = count(store.path, "SELECT count(*) FROM sea_state_result");
     REQUIRE(kept < kStates);
-    const Run r = run_bin({"run", kSmall, "--db", store.path, "--threads", "2", "--json"});
+    const Run r = run_offrisk({"run", kSmall, "--db", store.path, "--threads", "2", "--json"});
     CHECK(r.status == 0);
     CHECK(contains(r.out, "\"sea_states_this_time\": " + std::to_string(kStates - kept) + ","));
     CHECK(results(store.path) == reference);
@@ -226,7 +136,7 @@ TEST_SUITE("downtime/cli") {
       CHECK(killed.status == -1);
       CHECK(kept % 2 == 0);  // whole batches
       CHECK(Connection(store.path, SQLITE_OPEN_READWRITE).rows("PRAGMA integrity_check") == std::vector<std::string>{"ok|"});
-      const Run again = run_bin({"run", kSlow, "--db", store.path, "--threads", "2", "--json"});
+      const Run again = run_offrisk({"run", kSlow, "--db", store.path, "--threads", "2", "--json"});
       CHECK(again.status == 0);
       CHECK(contains(again.out, "\"sea_states_this_time\": " + std::to_string(kStates - kept) + ","));
       CHECK(results(store.path) == reference);
@@ -236,7 +146,7 @@ TEST_SUITE("downtime/cli") {
 
   TEST_CASE("query gives the operability of the stored extremes against the stored limits, and what-if limits without a run") {
     const TempFile store("dt_query");
-    REQUIRE(run_bin({"run", kSmall, "--db", store.path}).status == 0);
+    REQUIRE(run_offrisk({"run", kSmall, "--db", store.path}).status == 0);
     const std::string before = slurp(store.path);
     // the operability by hand from the stored rows: p of the completed runs within the stored limits (950 kN, 2 deg)
     const Connection c(store.path);
@@ -256,38 +166,38 @@ TEST_SUITE("downtime/cli") {
         sum("r.status = 'hawser_broken' OR r.max_tension_N > d.max_tension_N OR r.yaw_amplitude_rad > d.max_yaw_amplitude_rad");
     CHECK(within > 0.0);   // the small campaign has sea states on both sides of its limits
     CHECK(outside > 0.0);
-    const Run q = run_bin({"query", store.path, "--json"});
+    const Run q = run_offrisk({"query", store.path, "--json"});
     REQUIRE(q.status == 0);
     CHECK(json_value(q.out, "operability") == doctest::Approx(within).epsilon(1e-12));
     CHECK(json_value(q.out, "downtime") == doctest::Approx(outside).epsilon(1e-12));
     CHECK(json_value(q.out, "downtime_h_per_year") == doctest::Approx(outside * 8766.0).epsilon(1e-12));
     CHECK(json_value(q.out, "offloadings_affected_per_year") == doctest::Approx(outside * 50.0).epsilon(1e-12));
-    const Run text = run_bin({"query", store.path});
+    const Run text = run_offrisk({"query", store.path});
     CHECK(text.status == 0);
     CHECK(contains(text.out, "operability: "));
     CHECK(contains(text.out, "exceeds"));
     // what-if: limits no sea state reaches (the hawser held in every run of this campaign), and one every one exceeds
-    const Run all = run_bin({"query", store.path, "--max-tension-kN", "1e9", "--max-yaw-deg", "180", "--json"});
+    const Run all = run_offrisk({"query", store.path, "--max-tension-kN", "1e9", "--max-yaw-deg", "180", "--json"});
     REQUIRE(all.status == 0);
     CHECK(json_value(all.out, "operability") == doctest::Approx(1.0).epsilon(1e-12));
     CHECK(contains(all.out, "\"what_if\": true"));
-    const Run none = run_bin({"query", store.path, "--max-tension-kN", "1", "--json"});
+    const Run none = run_offrisk({"query", store.path, "--max-tension-kN", "1", "--json"});
     REQUIRE(none.status == 0);
     CHECK(json_value(none.out, "operability") == 0.0);
     CHECK(slurp(store.path) == before);  // the query wrote nothing
     // no HTML report of a downtime store yet: refused (2; 1 in a build without the chart libraries), nothing written
     const std::string html = store.path + ".html";
-    const Run report = run_bin({"report", store.path, "--html", html});
+    const Run report = run_offrisk({"report", store.path, "--html", html});
     CHECK(report.status != 0);
     CHECK_FALSE(std::filesystem::exists(html));
     // the risk query's flags are refused on a downtime store, and the downtime flags on a missing one
-    CHECK(run_bin({"query", store.path, "--set", "failure.engine=0.1"}).status == 2);
-    CHECK(run_bin({"query", "/nonexistent/x.db", "--max-yaw-deg", "5"}).status == 2);
+    CHECK(run_offrisk({"query", store.path, "--set", "failure.engine=0.1"}).status == 2);
+    CHECK(run_offrisk({"query", "/nonexistent/x.db", "--max-yaw-deg", "5"}).status == 2);
   }
 
   TEST_CASE("a bad downtime file exits 2 with file:line:col, and creates or changes no store") {
     const TempFile good("dt_good");
-    REQUIRE(run_bin({"run", kSmall, "--db", good.path}).status == 0);
+    REQUIRE(run_offrisk({"run", kSmall, "--db", good.path}).status == 0);
     const std::string before = slurp(good.path);
     struct Bad {
       const char* file;
@@ -300,18 +210,18 @@ TEST_SUITE("downtime/cli") {
                          Bad{"bad_limit_key.toml", data("bad_limit_key.toml") + ":16:1: limits.max_fender_force_kN: unknown key"}}) {
       CAPTURE(b.file);
       const TempFile fresh("dt_never");
-      const Run r = run_bin({"run", data(b.file), "--db", fresh.path});
+      const Run r = run_offrisk({"run", data(b.file), "--db", fresh.path});
       CHECK(r.status == 2);
       CAPTURE(r.err);
       CHECK(contains(r.err, b.says));
       for (const char* suffix : {"", "-wal", "-shm", "-journal"}) CHECK_FALSE(std::filesystem::exists(fresh.path + suffix));
-      CHECK(run_bin({"run", data(b.file), "--db", good.path}).status == 2);
+      CHECK(run_offrisk({"run", data(b.file), "--db", good.path}).status == 2);
       CHECK(slurp(good.path) == before);
-      const Run v = run_bin({"validate", data(b.file)});
+      const Run v = run_offrisk({"validate", data(b.file)});
       CHECK(v.status == 2);
       CHECK(contains(v.err, b.says));
     }
-    const Run ok = run_bin({"validate", kSmall, source_path("scenarios/downtime/west_africa_tandem.toml"),
+    const Run ok = run_offrisk({"validate", kSmall, source_path("scenarios/downtime/west_africa_tandem.toml"),
                             source_path("scenarios/downtime/turret_tandem.toml")});
     CHECK(ok.status == 0);
     CHECK(contains(ok.out, "ok: 3 file(s), no problems"));
@@ -319,11 +229,11 @@ TEST_SUITE("downtime/cli") {
 
   TEST_CASE("a store of other inputs or another engine is refused with exit 2 and left as it was, and no other campaign kind is written into it") {
     const TempFile store("dt_stale");
-    REQUIRE(run_bin({"run", kSmall, "--db", store.path}).status == 0);
+    REQUIRE(run_offrisk({"run", kSmall, "--db", store.path}).status == 0);
     const std::string before = slurp(store.path);
     const std::string other = store.path + ".toml";
     rewritten(kSmall, other, "max_yaw_amplitude_deg = 2.0", "max_yaw_amplitude_deg = 3.0");
-    const Run r = run_bin({"run", other, "--db", store.path});
+    const Run r = run_offrisk({"run", other, "--db", store.path});
     std::filesystem::remove(other);
     CHECK(r.status == 2);
     CHECK(contains(r.err, "the store holds another downtime campaign"));
@@ -334,13 +244,13 @@ TEST_SUITE("downtime/cli") {
       CHECK(c.rows("DELETE FROM sea_state_result WHERE rowid % 2 = 0").empty());
     }
     const std::vector<std::string> kept = results(store.path);
-    const Run e = run_bin({"run", kSmall, "--db", store.path});
+    const Run e = run_offrisk({"run", kSmall, "--db", store.path});
     CHECK(e.status == 2);
     CHECK(contains(e.err, "the store was made by another engine"));
     CHECK(results(store.path) == kept);
     // a risk campaign or a limits study is not written into a downtime store
-    CHECK(run_bin({"run", source_path("tests/data/small_campaign.toml"), "--db", store.path}).status == 2);
-    CHECK(run_bin({"limits", source_path("tests/data/limits_small.toml"), "--db", store.path}).status == 2);
+    CHECK(run_offrisk({"run", source_path("tests/data/small_campaign.toml"), "--db", store.path}).status == 2);
+    CHECK(run_offrisk({"limits", source_path("tests/data/limits_small.toml"), "--db", store.path}).status == 2);
     CHECK(count(store.path, "SELECT count(*) FROM campaign") == 0);
     CHECK(count(store.path, "SELECT count(*) FROM limit_study") == 0);
     CHECK(results(store.path) == kept);
@@ -348,19 +258,19 @@ TEST_SUITE("downtime/cli") {
 
   TEST_CASE("a sea state whose hawser parts is stored with its status and counted as downtime, never dropped") {
     const TempFile store("dt_broken");
-    const Run r = run_bin({"run", data("broken.toml"), "--db", store.path, "--json"});
+    const Run r = run_offrisk({"run", data("broken.toml"), "--db", store.path, "--json"});
     REQUIRE(r.status == 0);
     CHECK(contains(r.out, "\"hawser_broken_this_time\": 1,"));
     CHECK(count(store.path, "SELECT count(*) FROM sea_state_result") == 2);
     CHECK(count(store.path, "SELECT count(*) FROM sea_state_result WHERE status = 'hawser_broken' AND hawser_broken = 1 "
                             "AND break_time_s IS NOT NULL") == 1);
-    const Run q = run_bin({"query", store.path, "--json"});
+    const Run q = run_offrisk({"query", store.path, "--json"});
     REQUIRE(q.status == 0);
     CHECK(json_value(q.out, "hawser_broken") == 0.5);
     CHECK(json_value(q.out, "operability") == 0.5);
     CHECK(contains(q.out, "\"exceeds\": [\"hawser_broken\""));
     // no limit makes a parted hawser operable
-    const Run all = run_bin({"query", store.path, "--max-tension-kN", "1e9", "--max-yaw-deg", "180", "--json"});
+    const Run all = run_offrisk({"query", store.path, "--max-tension-kN", "1e9", "--max-yaw-deg", "180", "--json"});
     CHECK(json_value(all.out, "operability") == 0.5);
   }
 }
